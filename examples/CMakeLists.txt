@@ -1,0 +1,17 @@
+# Each examples/<name>/ is one small complete program; examples/cli is the `cairn` command-line tool.
+file(GLOB CAIRN_EXAMPLE_DIRS LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*)
+foreach(dir ${CAIRN_EXAMPLE_DIRS})
+  get_filename_component(name ${dir} NAME)
+  if(NOT IS_DIRECTORY ${dir} OR name STREQUAL "cli" OR name STREQUAL "data")
+    continue()
+  endif()
+  file(GLOB sources CONFIGURE_DEPENDS ${dir}/*.cpp)
+  if(NOT sources)
+    continue()
+  endif()
+  add_executable(example_${name} ${sources})
+  target_compile_definitions(example_${name} PRIVATE CAIRN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_link_libraries(example_${name} PRIVATE cairn::cairn cairn_warnings cairn_native)
+endforeach()
+
+add_subdirectory(cli)

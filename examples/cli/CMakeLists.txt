@@ -1,0 +1,11 @@
+# The `cairn` command-line tool: try each component on CSV files.
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+file(GLOB CAIRN_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_executable(cairn_cli ${CAIRN_CLI_SOURCES})
+set_target_properties(cairn_cli PROPERTIES OUTPUT_NAME cairn RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+target_compile_definitions(cairn_cli PRIVATE CAIRN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(cairn_cli PRIVATE cairn::cairn cairn_warnings cairn_native CLI11::CLI11 nlohmann_json::nlohmann_json)
+if(CAIRN_INSTALL)
+  install(TARGETS cairn_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()

@@ -1,0 +1,41 @@
+// `cairn demo`: the tour of every component on bundled data.
+#include <CLI/CLI.hpp>
+
+#include <algorithm>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include "registry.hpp"
+
+namespace {
+
+struct DemoOptions {
+  std::string data_dir = CAIRN_SOURCE_DIR "/examples/data";
+  std::string output_dir = "cairn-demo";
+};
+
+void run_demo(const DemoOptions& options) {
+  auto& demos = cairn::cli::demo_registry();
+  std::stable_sort(demos.begin(), demos.end(), [](const auto& a, const auto& b) { return a.order < b.order; });
+  std::filesystem::create_directories(options.output_dir);
+  cairn::cli::DemoContext context{std::cout, options.data_dir, options.output_dir};
+  std::cout << "cairn demo: " << demos.size() << " component" << (demos.size() == 1 ? "" : "s")
+            << ", data from " << options.data_dir << ", files written to " << options.output_dir << "\n";
+  for (const auto& demo : demos) {
+    std::cout << "\n== " << demo.title << " ==\n";
+    demo.run(context);
+  }
+  std::cout << "\ncairn demo: done\n";
+}
+
+const cairn::cli::RegisterCommand registration{0, [](CLI::App& app) {
+  auto options = std::make_shared<DemoOptions>();
+  auto* demo = app.add_subcommand("demo", "Tour of the components on bundled data");
+  demo->add_option("--data-dir", options->data_dir, "Folder with the bundled data")->check(CLI::ExistingDirectory);
+  demo->add_option("--output-dir", options->output_dir, "Folder for the files the tour writes (plots, CSV)");
+  demo->callback([options] { run_demo(*options); });
+}};
+
+}  // namespace

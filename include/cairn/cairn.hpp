@@ -1,0 +1,4 @@
+// The umbrella header: every cairn component.
+#pragma once
+
+#include "cairn/core.hpp"

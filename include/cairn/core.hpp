@@ -1,0 +1,12 @@
+// cairn core: feature-type concepts and adaptors, metrics, seeded randomness, errors and validation,
+// and a deterministic parallel-for. Every component builds on these.
+#pragma once
+
+#include "cairn/core/error.hpp"
+#include "cairn/core/metric.hpp"
+#include "cairn/core/parallel.hpp"
+#include "cairn/core/point.hpp"
+#include "cairn/core/point_set.hpp"
+#include "cairn/core/random.hpp"
+#include "cairn/core/values.hpp"
+#include "cairn/version.hpp"

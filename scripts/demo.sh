@@ -1,0 +1,8 @@
+#!/usr/bin/env bash
+# The main job: set up, build the cairn tool (release preset) and run `cairn demo`, the tour on bundled data.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/setup.sh
+cmake --preset release
+cmake --build --preset release --target cairn_cli --parallel "${CAIRN_JOBS:-2}"
+./build/release/bin/cairn demo --output-dir "${CAIRN_DEMO_OUTPUT:-build/demo}" "$@"

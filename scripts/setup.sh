@@ -1,0 +1,44 @@
+#!/usr/bin/env bash
+# Installs what cairn needs from Debian 12 packages, and only what is missing. Safe to run again.
+set -euo pipefail
+
+packages=(
+  g++ cmake make git pkg-config   # toolchain
+  libeigen3-dev                   # the library's one dependency
+  catch2                          # tests (Debian ships Catch2 v2.13)
+  libbenchmark-dev                # benchmarks
+  libcli11-dev nlohmann-json3-dev # the cairn command-line tool
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "setup: all packages present (${packages[*]})"
+  exit 0
+fi
+
+if ! command -v apt-get >/dev/null 2>&1; then
+  echo "setup: missing packages: ${missing[*]}; apt-get is not available here, so install them by hand" >&2
+  exit 1
+fi
+
+sudo=""
+if [ "$(id -u)" -ne 0 ]; then
+  if command -v sudo >/dev/null 2>&1; then
+    sudo="sudo"
+  else
+    echo "setup: missing packages: ${missing[*]}; need root (or sudo) to install them with apt-get" >&2
+    exit 1
+  fi
+fi
+
+echo "setup: installing ${missing[*]}"
+export DEBIAN_FRONTEND=noninteractive
+$sudo apt-get update -q
+$sudo apt-get install -y -q --no-install-recommends "${missing[@]}"
+echo "setup: done"

@@ -1,0 +1,11 @@
+cmake_minimum_required(VERSION 3.20)
+project(cairn_add_subdirectory_consumer LANGUAGES CXX)
+add_subdirectory(${CAIRN_SOURCE_DIR} cairn)
+# cairn is a subproject here: its tests, benchmarks and examples must be off by default.
+foreach(option CAIRN_BUILD_TESTS CAIRN_BUILD_BENCHMARKS CAIRN_BUILD_EXAMPLES CAIRN_INSTALL)
+  if(${option})
+    message(FATAL_ERROR "${option} is ON in a subproject")
+  endif()
+endforeach()
+add_executable(add_subdirectory_consumer ../find_package/main.cpp)
+target_link_libraries(add_subdirectory_consumer PRIVATE cairn::cairn)

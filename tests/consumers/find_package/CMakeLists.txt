@@ -1,0 +1,5 @@
+cmake_minimum_required(VERSION 3.20)
+project(cairn_find_package_consumer LANGUAGES CXX)
+find_package(cairn 0.1 REQUIRED)
+add_executable(find_package_consumer main.cpp)
+target_link_libraries(find_package_consumer PRIVATE cairn::cairn)
