@@ -1,0 +1,5 @@
+// cairn clustering: the density tree and density-MST clusterer (Mundhenk et al. 2004) and its training.
+#pragma once
+
+#include "cairn/cluster/density.hpp"
+#include "cairn/cluster/density_tree.hpp"
