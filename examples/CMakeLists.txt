@@ -15,3 +15,14 @@ foreach(dir ${CAIRN_EXAMPLE_DIRS})
 endforeach()
 
 add_subdirectory(cli)
+
+# Every example is also a test: it must build and run to completion.
+if(CAIRN_BUILD_TESTS)
+  foreach(dir ${CAIRN_EXAMPLE_DIRS})
+    get_filename_component(name ${dir} NAME)
+    if(TARGET example_${name})
+      add_test(NAME example.${name} COMMAND example_${name})
+      set_tests_properties(example.${name} PROPERTIES LABELS example)
+    endif()
+  endforeach()
+endif()

@@ -37,3 +37,10 @@ endforeach()
 
 add_subdirectory(headers)
 add_subdirectory(consumers)
+
+# Documentation examples are the real, compiled example programs.
+foreach(doc docs/concepts.md)
+  get_filename_component(name ${doc} NAME_WE)
+  add_test(NAME docs.${name}_example
+           COMMAND ${CMAKE_COMMAND} -DDOC=${doc} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${PROJECT_SOURCE_DIR}/cmake/check_doc_example.cmake)
+endforeach()

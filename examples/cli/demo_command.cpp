@@ -21,8 +21,8 @@ void run_demo(const DemoOptions& options) {
   std::stable_sort(demos.begin(), demos.end(), [](const auto& a, const auto& b) { return a.order < b.order; });
   std::filesystem::create_directories(options.output_dir);
   cairn::cli::DemoContext context{std::cout, options.data_dir, options.output_dir};
-  std::cout << "cairn demo: " << demos.size() << " component" << (demos.size() == 1 ? "" : "s")
-            << ", data from " << options.data_dir << ", files written to " << options.output_dir << "\n";
+  std::cout << "cairn demo: " << demos.size() << " component" << (demos.size() == 1 ? "" : "s") << ", data from "
+            << options.data_dir << ", files written to " << options.output_dir << "\n";
   for (const auto& demo : demos) {
     std::cout << "\n== " << demo.title << " ==\n";
     demo.run(context);
@@ -30,12 +30,13 @@ void run_demo(const DemoOptions& options) {
   std::cout << "\ncairn demo: done\n";
 }
 
-const cairn::cli::RegisterCommand registration{0, [](CLI::App& app) {
-  auto options = std::make_shared<DemoOptions>();
-  auto* demo = app.add_subcommand("demo", "Tour of the components on bundled data");
-  demo->add_option("--data-dir", options->data_dir, "Folder with the bundled data")->check(CLI::ExistingDirectory);
-  demo->add_option("--output-dir", options->output_dir, "Folder for the files the tour writes (plots, CSV)");
-  demo->callback([options] { run_demo(*options); });
-}};
+const cairn::cli::RegisterCommand registration{
+    0, [](CLI::App& app) {
+      auto options = std::make_shared<DemoOptions>();
+      auto* demo = app.add_subcommand("demo", "Tour of the components on bundled data");
+      demo->add_option("--data-dir", options->data_dir, "Folder with the bundled data")->check(CLI::ExistingDirectory);
+      demo->add_option("--output-dir", options->output_dir, "Folder for the files the tour writes (plots, CSV)");
+      demo->callback([options] { run_demo(*options); });
+    }};
 
 }  // namespace

@@ -16,13 +16,13 @@ namespace cairn {
 
 /// Thrown for bad input at any public entry point. `function()` and `argument()` say where.
 class invalid_input : public std::invalid_argument {
-public:
+ public:
   invalid_input(std::string function, std::string argument, const std::string& message)
       : std::invalid_argument(message), function_(std::move(function)), argument_(std::move(argument)) {}
   [[nodiscard]] const std::string& function() const noexcept { return function_; }
   [[nodiscard]] const std::string& argument() const noexcept { return argument_; }
 
-private:
+ private:
   std::string function_;
   std::string argument_;
 };
@@ -59,8 +59,7 @@ template <class T>
 }
 
 /// Throws invalid_input with the message "<function>: <argument>: <problem>" (no single value to quote).
-[[noreturn]] inline void throw_invalid(std::string_view function, std::string_view argument,
-                                       std::string_view problem) {
+[[noreturn]] inline void throw_invalid(std::string_view function, std::string_view argument, std::string_view problem) {
   std::string message;
   message.append(function).append(": ").append(argument).append(": ").append(problem);
   throw invalid_input(std::string(function), std::string(argument), message);
@@ -83,8 +82,8 @@ inline void require_same_size(std::string_view function, std::string_view argume
                               std::string_view reference_argument, std::size_t reference_size) {
   if (size != reference_size) {
     std::string argument_size = std::string(argument) + ".size()";
-    std::string problem = "must equal " + std::string(reference_argument) + ".size() = " +
-                          std::to_string(reference_size);
+    std::string problem =
+        "must equal " + std::string(reference_argument) + ".size() = " + std::to_string(reference_size);
     throw_invalid(function, argument_size, size, problem);
   }
 }

@@ -18,13 +18,15 @@ namespace cairn {
 /// A distance between two P: callable on (const P&, const P&) and convertible to double.
 template <class M, class P>
 concept MetricFor = std::copy_constructible<M> && std::invocable<const M&, const P&, const P&> &&
-                    std::convertible_to<std::invoke_result_t<const M&, const P&, const P&>, double>;
+                    std::convertible_to < std::invoke_result_t<const M&, const P&, const P&>,
+double > ;
 
 namespace detail {
 /// Accumulation type: the points' own floating type (float stays float, as in the fast kernels), double otherwise.
 template <class A, class B>
-using accumulate_t = std::conditional_t<std::is_floating_point_v<std::common_type_t<point_scalar_t<A>, point_scalar_t<B>>>,
-                                        std::common_type_t<point_scalar_t<A>, point_scalar_t<B>>, double>;
+using accumulate_t =
+    std::conditional_t<std::is_floating_point_v<std::common_type_t<point_scalar_t<A>, point_scalar_t<B>>>,
+                       std::common_type_t<point_scalar_t<A>, point_scalar_t<B>>, double>;
 
 template <class A, class B>
 std::size_t checked_dimension(const A& a, const B& b, const char* metric) {
@@ -105,17 +107,16 @@ struct Cosine {
 /// std::vector<std::uint64_t>, …): the number of differing bits.
 struct Hamming {
   template <Point A, Point B>
-    requires std::same_as<point_scalar_t<A>, std::uint64_t> && std::same_as<point_scalar_t<B>, std::uint64_t>
-  double operator()(const A& a, const B& b) const {
-    return static_cast<double>(bits(a, b));
-  }
+  requires std::same_as<point_scalar_t<A>, std::uint64_t> && std::same_as<point_scalar_t<B>, std::uint64_t>
+  double operator()(const A& a, const B& b) const { return static_cast<double>(bits(a, b)); }
   /// The same count as an integer.
   template <Point A, Point B>
-    requires std::same_as<point_scalar_t<A>, std::uint64_t> && std::same_as<point_scalar_t<B>, std::uint64_t>
+  requires std::same_as<point_scalar_t<A>, std::uint64_t> && std::same_as<point_scalar_t<B>, std::uint64_t>
   static std::size_t bits(const A& a, const B& b) {
     const std::size_t words = detail::checked_dimension(a, b, "cairn::Hamming");
     std::size_t count = 0;
-    for (std::size_t k = 0; k < words; ++k) count += static_cast<std::size_t>(std::popcount(coordinate(a, k) ^ coordinate(b, k)));
+    for (std::size_t k = 0; k < words; ++k)
+      count += static_cast<std::size_t>(std::popcount(coordinate(a, k) ^ coordinate(b, k)));
     return count;
   }
 };

@@ -45,8 +45,8 @@ constexpr std::size_t block_count(std::size_t n, std::size_t block_size) noexcep
 /// An exception thrown by any block is rethrown on the calling thread (the first one caught).
 template <class Body>
 void parallel_for(std::size_t blocks, Body&& body, int threads = 0) {
-  const int t = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(resolve_threads(threads)),
-                                                       std::max<std::size_t>(blocks, 1)));
+  const int t = static_cast<int>(
+      std::min<std::size_t>(static_cast<std::size_t>(resolve_threads(threads)), std::max<std::size_t>(blocks, 1)));
   if (t <= 1 || blocks <= 1) {
     for (std::size_t b = 0; b < blocks; ++b) body(b);
     return;
@@ -84,7 +84,8 @@ void parallel_for(std::size_t blocks, Body&& body, int threads = 0) {
 template <class T, class Map, class Combine>
 T parallel_reduce(std::size_t blocks, T init, Map&& map, Combine&& combine, int threads = 0) {
   std::vector<T> partial(blocks, init);
-  parallel_for(blocks, [&](std::size_t b) { partial[b] = map(b); }, threads);
+  parallel_for(
+      blocks, [&](std::size_t b) { partial[b] = map(b); }, threads);
   T result = std::move(init);
   for (std::size_t b = 0; b < blocks; ++b) result = combine(std::move(result), partial[b]);
   return result;

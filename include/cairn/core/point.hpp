@@ -38,8 +38,10 @@ concept arithmetic = std::is_arithmetic_v<T> && !std::is_same_v<T, bool>;
 
 /// point_traits<P> names an arithmetic scalar type.
 template <class P>
-concept HasPointScalar = requires { typename point_traits<std::remove_cvref_t<P>>::scalar; } &&
-                         detail::arithmetic<typename point_traits<std::remove_cvref_t<P>>::scalar>;
+concept HasPointScalar = requires {
+  typename point_traits<std::remove_cvref_t<P>>::scalar;
+}
+&&detail::arithmetic<typename point_traits<std::remove_cvref_t<P>>::scalar>;
 
 /// point_traits<P> gives coordinate k.
 template <class P>
@@ -49,10 +51,12 @@ concept HasPointCoordinates = requires(const P& p, std::size_t k) {
 
 /// point_traits<P> says the dimension (at compile time, or at run time through size()).
 template <class P>
-concept HasPointDimension =
-    requires { { point_traits<std::remove_cvref_t<P>>::dimension } -> std::convertible_to<std::size_t>; } &&
-    (point_traits<std::remove_cvref_t<P>>::dimension != dynamic_dimension ||
-     requires(const P& p) { { point_traits<std::remove_cvref_t<P>>::size(p) } -> std::convertible_to<std::size_t>; });
+concept HasPointDimension = requires {
+  { point_traits<std::remove_cvref_t<P>>::dimension } -> std::convertible_to<std::size_t>;
+}
+&&(point_traits<std::remove_cvref_t<P>>::dimension != dynamic_dimension || requires(const P& p) {
+  { point_traits<std::remove_cvref_t<P>>::size(p) } -> std::convertible_to<std::size_t>;
+});
 
 /// A type with coordinates: cairn::dimension(p) and cairn::coordinate(p, k) work for it.
 template <class P>
@@ -61,17 +65,19 @@ concept Point = HasPointScalar<P> && HasPointCoordinates<P> && HasPointDimension
 /// A point whose coordinates are contiguous in memory (point_traits<P>::data).
 template <class P>
 concept ContiguousPoint = Point<P> && requires(const P& p) {
-  { point_traits<std::remove_cvref_t<P>>::data(p) }
-      -> std::same_as<const typename point_traits<std::remove_cvref_t<P>>::scalar*>;
+  {
+    point_traits<std::remove_cvref_t<P>>::data(p)
+    } -> std::same_as<const typename point_traits<std::remove_cvref_t<P>>::scalar*>;
 };
 
 /// A point whose object representation is exactly its coordinates (arrays of it are row-major blocks).
 template <class P>
-concept PackedPoint = ContiguousPoint<P> && point_traits<std::remove_cvref_t<P>>::dimension != dynamic_dimension &&
-                      requires { requires point_traits<std::remove_cvref_t<P>>::packed; } &&
-                      (sizeof(std::remove_cvref_t<P>) ==
-                       point_traits<std::remove_cvref_t<P>>::dimension *
-                           sizeof(typename point_traits<std::remove_cvref_t<P>>::scalar));
+concept PackedPoint =
+    ContiguousPoint<P> && point_traits<std::remove_cvref_t<P>>::dimension != dynamic_dimension&& requires {
+  requires point_traits<std::remove_cvref_t<P>>::packed;
+}
+&&(sizeof(std::remove_cvref_t<P>) ==
+   point_traits<std::remove_cvref_t<P>>::dimension * sizeof(typename point_traits<std::remove_cvref_t<P>>::scalar));
 
 template <Point P>
 using point_scalar_t = typename point_traits<std::remove_cvref_t<P>>::scalar;
@@ -120,8 +126,7 @@ struct point_traits<std::vector<T, Allocator>> {
 
 /// Eigen column or row vectors, fixed or dynamic size.
 template <detail::arithmetic T, int Rows, int Cols, int Options, int MaxRows, int MaxCols>
-  requires(Rows == 1 || Cols == 1)
-struct point_traits<Eigen::Matrix<T, Rows, Cols, Options, MaxRows, MaxCols>> {
+requires(Rows == 1 || Cols == 1) struct point_traits<Eigen::Matrix<T, Rows, Cols, Options, MaxRows, MaxCols>> {
   using type = Eigen::Matrix<T, Rows, Cols, Options, MaxRows, MaxCols>;
   using scalar = T;
   static constexpr bool fixed = Rows != Eigen::Dynamic && Cols != Eigen::Dynamic;
@@ -152,10 +157,10 @@ struct point_traits<PointRef<T>> {
 /// Types that declare, next to themselves (found by ADL), `cairn_dimension(const P&)` and
 /// `cairn_coordinate(const P&, std::size_t)` are points without a traits specialisation.
 template <class P>
-  requires requires(const P& p, std::size_t k) {
-    { cairn_dimension(p) } -> std::convertible_to<std::size_t>;
-    { cairn_coordinate(p, k) } -> detail::arithmetic;
-  }
+requires requires(const P& p, std::size_t k) {
+  { cairn_dimension(p) } -> std::convertible_to<std::size_t>;
+  { cairn_coordinate(p, k) } -> detail::arithmetic;
+}
 struct point_traits<P> {
   using scalar = std::remove_cvref_t<decltype(cairn_coordinate(std::declval<const P&>(), std::size_t{}))>;
   static constexpr std::size_t dimension = dynamic_dimension;
@@ -176,35 +181,35 @@ struct point_traits<P> {
 #define CAIRN_DETAIL_FE_7(M, T, x, ...) M(T, x), CAIRN_DETAIL_FE_6(M, T, __VA_ARGS__)
 #define CAIRN_DETAIL_FE_8(M, T, x, ...) M(T, x), CAIRN_DETAIL_FE_7(M, T, __VA_ARGS__)
 #define CAIRN_DETAIL_FE_PICK(_1, _2, _3, _4, _5, _6, _7, _8, NAME, ...) NAME
-#define CAIRN_DETAIL_FOR_EACH(M, T, ...)                                                                   \
-  CAIRN_DETAIL_FE_PICK(__VA_ARGS__, CAIRN_DETAIL_FE_8, CAIRN_DETAIL_FE_7, CAIRN_DETAIL_FE_6,              \
-                       CAIRN_DETAIL_FE_5, CAIRN_DETAIL_FE_4, CAIRN_DETAIL_FE_3, CAIRN_DETAIL_FE_2,         \
-                       CAIRN_DETAIL_FE_1, unused)(M, T, __VA_ARGS__)
+#define CAIRN_DETAIL_FOR_EACH(M, T, ...)                                                                        \
+  CAIRN_DETAIL_FE_PICK(__VA_ARGS__, CAIRN_DETAIL_FE_8, CAIRN_DETAIL_FE_7, CAIRN_DETAIL_FE_6, CAIRN_DETAIL_FE_5, \
+                       CAIRN_DETAIL_FE_4, CAIRN_DETAIL_FE_3, CAIRN_DETAIL_FE_2, CAIRN_DETAIL_FE_1, unused)      \
+  (M, T, __VA_ARGS__)
 #define CAIRN_DETAIL_MEMBER_POINTER(T, field) &T::field
 
 /// Registers a struct whose coordinates are named scalar members (1 to 8 of them), in order:
 ///   struct Landmark { float x, y, z; int id; };
 ///   CAIRN_REGISTER_POINT(Landmark, float, x, y, z)
 /// Use at global namespace scope.
-#define CAIRN_REGISTER_POINT(Type, Scalar, ...)                                                            \
-  template <>                                                                                              \
-  struct cairn::point_traits<Type> {                                                                       \
-    using scalar = Scalar;                                                                                 \
-    static constexpr Scalar Type::*members[] = {CAIRN_DETAIL_FOR_EACH(CAIRN_DETAIL_MEMBER_POINTER, Type,  \
-                                                                       __VA_ARGS__)};                      \
-    static constexpr std::size_t dimension = sizeof(members) / sizeof(members[0]);                        \
-    static constexpr Scalar get(const Type& p, std::size_t k) { return p.*members[k]; }                   \
+#define CAIRN_REGISTER_POINT(Type, Scalar, ...)                                         \
+  template <>                                                                           \
+  struct cairn::point_traits<Type> {                                                    \
+    using scalar = Scalar;                                                              \
+    static constexpr Scalar Type::*members[] = {                                        \
+        CAIRN_DETAIL_FOR_EACH(CAIRN_DETAIL_MEMBER_POINTER, Type, __VA_ARGS__)};         \
+    static constexpr std::size_t dimension = sizeof(members) / sizeof(members[0]);      \
+    static constexpr Scalar get(const Type& p, std::size_t k) { return p.*members[k]; } \
   };
 
 /// Registers a struct whose coordinates are one array member (C array or std::array):
 ///   struct Descriptor { std::array<float, 64> values; float angle; };
 ///   CAIRN_REGISTER_POINT_ARRAY(Descriptor, values)
 /// Use at global namespace scope.
-#define CAIRN_REGISTER_POINT_ARRAY(Type, member)                                                           \
-  template <>                                                                                              \
-  struct cairn::point_traits<Type> {                                                                       \
-    using scalar = std::remove_cvref_t<decltype(std::declval<const Type&>().member[0])>;                   \
-    static constexpr std::size_t dimension = sizeof(std::declval<const Type&>().member) / sizeof(scalar);  \
-    static constexpr scalar get(const Type& p, std::size_t k) { return p.member[k]; }                      \
-    static constexpr const scalar* data(const Type& p) { return &p.member[0]; }                            \
+#define CAIRN_REGISTER_POINT_ARRAY(Type, member)                                                          \
+  template <>                                                                                             \
+  struct cairn::point_traits<Type> {                                                                      \
+    using scalar = std::remove_cvref_t<decltype(std::declval<const Type&>().member[0])>;                  \
+    static constexpr std::size_t dimension = sizeof(std::declval<const Type&>().member) / sizeof(scalar); \
+    static constexpr scalar get(const Type& p, std::size_t k) { return p.member[k]; }                     \
+    static constexpr const scalar* data(const Type& p) { return &p.member[0]; }                           \
   };

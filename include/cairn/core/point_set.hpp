@@ -23,14 +23,17 @@ namespace cairn {
 /// column-major ones point_stride 1.
 template <detail::arithmetic T>
 class StridedPoints {
-public:
+ public:
   using scalar = T;
   using point_type = PointRef<T>;
   static constexpr bool strided = true;
 
   constexpr StridedPoints(const T* data, std::size_t size, std::size_t dimension, std::ptrdiff_t point_stride,
                           std::ptrdiff_t coordinate_stride) noexcept
-      : data_(data), size_(size), dimension_(dimension), point_stride_(point_stride),
+      : data_(data),
+        size_(size),
+        dimension_(dimension),
+        point_stride_(point_stride),
         coordinate_stride_(coordinate_stride) {}
 
   [[nodiscard]] constexpr std::size_t size() const noexcept { return size_; }
@@ -45,7 +48,7 @@ public:
     return {data_ + static_cast<std::ptrdiff_t>(i) * point_stride_, coordinate_stride_, dimension_};
   }
 
-private:
+ private:
   const T* data_;
   std::size_t size_;
   std::size_t dimension_;
@@ -56,7 +59,7 @@ private:
 /// An Eigen expression without direct storage, evaluated once into a row-major matrix that the view owns.
 template <detail::arithmetic T>
 class EvaluatedPoints {
-public:
+ public:
   using scalar = T;
   using point_type = PointRef<T>;
   static constexpr bool strided = true;
@@ -77,7 +80,7 @@ public:
     return {data() + static_cast<std::ptrdiff_t>(i) * point_stride(), 1, dimension()};
   }
 
-private:
+ private:
   matrix_type matrix_;
 };
 
@@ -86,7 +89,7 @@ private:
 /// P is a PackedPoint in a contiguous range it also exposes strided storage for the fast kernels.
 template <std::ranges::random_access_range R>
 class RangePoints {
-public:
+ public:
   using point_type = std::ranges::range_value_t<R>;
   static constexpr bool strided = std::ranges::contiguous_range<R> && PackedPoint<point_type>;
 
@@ -97,37 +100,25 @@ public:
     return std::ranges::begin(*range_)[static_cast<std::ranges::range_difference_t<R>>(i)];
   }
   /// Dimension of the points (of the first point when the dimension is dynamic; validate_points checks the rest).
-  [[nodiscard]] constexpr std::size_t dimension() const
-    requires Point<point_type>
-  {
+  [[nodiscard]] constexpr std::size_t dimension() const requires Point<point_type> {
     if constexpr (static_dimension_v<point_type> != dynamic_dimension) {
       return static_dimension_v<point_type>;
     } else {
       return size() == 0 ? 0 : cairn::dimension(point(0));
     }
   }
-  [[nodiscard]] constexpr auto coordinate(std::size_t i, std::size_t k) const
-    requires Point<point_type>
-  {
+  [[nodiscard]] constexpr auto coordinate(std::size_t i, std::size_t k) const requires Point<point_type> {
     return cairn::coordinate(point(i), k);
   }
-  [[nodiscard]] const auto* data() const
-    requires strided
-  {
+  [[nodiscard]] const auto* data() const requires strided {
     return point_traits<point_type>::data(*std::ranges::data(*range_));
   }
-  [[nodiscard]] static constexpr std::ptrdiff_t point_stride() noexcept
-    requires strided
-  {
+  [[nodiscard]] static constexpr std::ptrdiff_t point_stride() noexcept requires strided {
     return static_cast<std::ptrdiff_t>(static_dimension_v<point_type>);
   }
-  [[nodiscard]] static constexpr std::ptrdiff_t coordinate_stride() noexcept
-    requires strided
-  {
-    return 1;
-  }
+  [[nodiscard]] static constexpr std::ptrdiff_t coordinate_stride() noexcept requires strided { return 1; }
 
-private:
+ private:
   const R* range_;
 };
 
@@ -136,8 +127,8 @@ template <class T>
 concept eigen_dense = std::is_base_of_v<Eigen::DenseBase<std::remove_cvref_t<T>>, std::remove_cvref_t<T>>;
 
 template <class T>
-concept eigen_direct_access =
-    eigen_dense<T> && ((Eigen::internal::traits<std::remove_cvref_t<T>>::Flags & Eigen::DirectAccessBit) != 0);
+concept eigen_direct_access = eigen_dense<T> &&
+    ((Eigen::internal::traits<std::remove_cvref_t<T>>::Flags & Eigen::DirectAccessBit) != 0);
 
 template <class T>
 struct is_point_view : std::false_type {};
@@ -155,7 +146,7 @@ struct is_point_view<RangePoints<R>> : std::true_type {};
 /// - a random-access range → RangePoints (no copy);
 /// - a view → itself.
 template <class S>
-  requires detail::eigen_direct_access<S>
+requires detail::eigen_direct_access<S>
 auto points(const S& matrix) {
   using T = typename S::Scalar;
   return StridedPoints<T>(matrix.data(), static_cast<std::size_t>(matrix.rows()),
@@ -164,23 +155,18 @@ auto points(const S& matrix) {
 }
 
 template <class S>
-  requires(detail::eigen_dense<S> && !detail::eigen_direct_access<S>)
-auto points(const S& expression) {
+requires(detail::eigen_dense<S> && !detail::eigen_direct_access<S>) auto points(const S& expression) {
   return EvaluatedPoints<typename S::Scalar>(expression);
 }
 
 template <class S>
-  requires(!detail::eigen_dense<S> && !detail::is_point_view<S>::value && std::ranges::random_access_range<const S> &&
-           std::ranges::sized_range<const S>)
-auto points(const S& range) {
+requires(!detail::eigen_dense<S> && !detail::is_point_view<S>::value && std::ranges::random_access_range<const S> &&
+         std::ranges::sized_range<const S>) auto points(const S& range) {
   return RangePoints<S>(range);
 }
 
 template <class S>
-  requires detail::is_point_view<S>::value
-const S& points(const S& view) {
-  return view;
-}
+requires detail::is_point_view<S>::value const S& points(const S& view) { return view; }
 
 // ---- concepts ------------------------------------------------------------------------------------
 
@@ -204,7 +190,7 @@ concept CoordinatePointSet = PointSet<S> && Point<point_set_point_t<S>>;
 /// A point set with floating-point coordinates in strided storage: fast kernels apply.
 template <class S>
 concept StridedPointSet = CoordinatePointSet<S> && point_view_t<S>::strided &&
-                          std::floating_point<std::remove_cvref_t<decltype(*cairn::points(std::declval<const S&>()).data())>>;
+    std::floating_point<std::remove_cvref_t<decltype(*cairn::points(std::declval<const S&>()).data())>>;
 
 template <CoordinatePointSet S>
 using point_set_scalar_t = point_scalar_t<point_set_point_t<S>>;
@@ -215,8 +201,7 @@ namespace detail {
 /// Checks a point set at an algorithm's entry: at least `min_size` points, the same dimension for every
 /// point (≥ 1), and finite coordinates. Names the first bad point and coordinate.
 template <class View>
-void validate_points(std::string_view function, std::string_view argument, const View& view,
-                     std::size_t min_size = 1) {
+void validate_points(std::string_view function, std::string_view argument, const View& view, std::size_t min_size = 1) {
   const std::size_t n = view.size();
   if (n < min_size) {
     throw_invalid(function, std::string(argument) + ".size()", n,
@@ -226,7 +211,8 @@ void validate_points(std::string_view function, std::string_view argument, const
     const std::size_t d = view.dimension();
     if (d == 0) throw_invalid(function, std::string(argument) + " dimension", d, "must be at least 1");
     for (std::size_t i = 0; i < n; ++i) {
-      if constexpr (requires { view.point(i).size; } || static_dimension_v<typename View::point_type> == dynamic_dimension) {
+      if constexpr (requires { view.point(i).size; } ||
+                    static_dimension_v<typename View::point_type> == dynamic_dimension) {
         const std::size_t di = cairn::dimension(view.point(i));
         if (di != d) {
           throw_invalid(function, std::string(argument) + "[" + std::to_string(i) + "] dimension", di,
@@ -237,8 +223,8 @@ void validate_points(std::string_view function, std::string_view argument, const
         for (std::size_t k = 0; k < d; ++k) {
           const auto v = view.coordinate(i, k);
           if (!std::isfinite(v)) {
-            throw_invalid(function, std::string(argument) + "[" + std::to_string(i) + "][" + std::to_string(k) + "]",
-                          v, "must be finite");
+            throw_invalid(function, std::string(argument) + "[" + std::to_string(i) + "][" + std::to_string(k) + "]", v,
+                          "must be finite");
           }
         }
       }

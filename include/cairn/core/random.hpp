@@ -27,7 +27,7 @@ constexpr std::uint64_t splitmix64(std::uint64_t& state) noexcept {
 /// xoshiro256** engine. Satisfies std::uniform_random_bit_generator, so it works with <random> too,
 /// but cairn's own draws use the portable helpers below.
 class Rng {
-public:
+ public:
   using result_type = std::uint64_t;
 
   constexpr explicit Rng(std::uint64_t seed = 0) noexcept { reseed(seed); }
@@ -62,7 +62,7 @@ public:
     return result;
   }
 
-private:
+ private:
   std::uint64_t state_[4]{};
 };
 
