@@ -1,0 +1,84 @@
+// Helpers shared by the `cairn` subcommands: loading CSV input, JSON on stdout (JSON has no infinity, so
+// non-finite numbers become the strings "inf", "-inf", "nan"), output files, numeric options that accept "inf".
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include <charconv>
+#include <cmath>
+#include <cstddef>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <iterator>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <cairn/core/error.hpp>
+#include <cairn/io.hpp>
+
+namespace cairn::cli {
+
+/// Reads a CSV file for a subcommand (header detected, NaN/Inf rejected); "-" reads standard input (named
+/// "<stdin>" in messages). Errors are csv_error ("FILE:LINE:COLUMN: problem"), which main turns into one
+/// line on stderr and exit code 2.
+inline io::CsvTable load_table(const std::string& path, const io::CsvOptions& options = {}) {
+  if (path == "-") {
+    const std::string text{std::istreambuf_iterator<char>(std::cin), std::istreambuf_iterator<char>()};
+    return io::parse_csv(text, "<stdin>", options);
+  }
+  return io::read_csv(path, options);
+}
+
+/// A column of `table` named by header name or 0-based number, as a vector (invalid_input when unknown).
+inline std::vector<double> column_by_name(const io::CsvTable& table, std::string_view name_or_number) {
+  return table.column_values(table.column(name_or_number));
+}
+
+/// A number for JSON: finite values as they are, non-finite as the strings "inf", "-inf", "nan".
+inline nlohmann::json json_number(double value) {
+  if (std::isnan(value)) return "nan";
+  if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
+  return value;
+}
+
+/// An array of numbers for JSON, through json_number.
+inline nlohmann::json json_array(std::span<const double> values) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const double v : values) out.push_back(json_number(v));
+  return out;
+}
+
+/// Prints `value` to stdout, pretty with a 2-space indent, then a newline.
+inline void print_json(const nlohmann::json& value) { std::cout << value.dump(2) << '\n'; }
+
+/// Opens `path` for writing (binary, truncating); throws cairn::invalid_input when it cannot be opened.
+inline std::ofstream open_output(const std::string& path) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  if (!out) detail::throw_invalid("cairn", "output file", "\"" + path + "\"", "cannot be opened for writing");
+  return out;
+}
+
+/// Parses an option value as a double: a decimal number, or "inf" / "+inf" / "-inf" / "infinity" (any case).
+/// Throws cairn::invalid_input naming the option for anything else (trailing characters, empty, nan).
+inline double parse_double_or_inf(std::string_view text, const char* option) {
+  std::string_view t = text;
+  while (!t.empty() && (t.front() == ' ' || t.front() == '\t')) t.remove_prefix(1);
+  while (!t.empty() && (t.back() == ' ' || t.back() == '\t')) t.remove_suffix(1);
+  if (!t.empty() && t.front() == '+') t.remove_prefix(1);
+  double value = 0;
+  const auto [ptr, ec] = std::from_chars(t.data(), t.data() + t.size(), value);
+  if (t.empty() || ec != std::errc() || ptr != t.data() + t.size() || std::isnan(value)) {
+    detail::throw_invalid("cairn", option, "\"" + std::string(text) + "\"", "must be a number or inf");
+  }
+  return value;
+}
+
+/// The file `name` inside the demo's output folder, as a string for messages.
+inline std::string output_path(const std::filesystem::path& folder, std::string_view name) {
+  return (folder / name).string();
+}
+
+}  // namespace cairn::cli
