@@ -47,3 +47,10 @@ foreach(doc docs/concepts.md)
   add_test(NAME docs.${name}_example
            COMMAND ${CMAKE_COMMAND} -DDOC=${doc} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${PROJECT_SOURCE_DIR}/cmake/check_doc_example.cmake)
 endforeach()
+
+# The command-line tool end to end (exit codes, one-line errors, outputs).
+if(CAIRN_BUILD_EXAMPLES)
+  add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:cairn_cli>
+                            ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli-work)
+  set_tests_properties(cli PROPERTIES LABELS cli)
+endif()

@@ -6,6 +6,7 @@
 #include <exception>
 #include <iostream>
 #include <stdexcept>
+#include <string_view>
 
 #include <cairn/version.hpp>
 
@@ -28,7 +29,10 @@ int main(int argc, char** argv) {
     std::cerr << "cairn: " << e.what() << " (see cairn --help)\n";
     return 2;
   } catch (const std::invalid_argument& e) {
-    std::cerr << "cairn: " << e.what() << "\n";
+    // Messages from the tool itself already start with "cairn: "; library messages name their function.
+    std::string_view message = e.what();
+    if (message.starts_with("cairn: ")) message.remove_prefix(7);
+    std::cerr << "cairn: " << message << "\n";
     return 2;
   } catch (const std::exception& e) {
     std::cerr << "cairn: internal error: " << e.what() << "\n";

@@ -3,3 +3,4 @@
 
 #include "cairn/cluster/density.hpp"
 #include "cairn/cluster/density_tree.hpp"
+#include "cairn/cluster/density_mst.hpp"
