@@ -1,0 +1,51 @@
+# Component subcommands of the `cairn` tool; sourced by cli_test.sh (expect, contains, $cairn, $data, $work).
+
+# ---- cairn tree ------------------------------------------------------------------------------------
+expect 0 "tree" -- "$cairn" tree --input "$data/scene_1.csv" --output tree.csv
+contains "tree header" tree.csv "index,density,parent,edge_length,subtree_size"
+rows=$(($(wc -l <tree.csv) - 1))
+[ "$rows" -eq 300 ] && passed=$((passed + 1)) || { failed=$((failed + 1)); echo "FAILED: tree rows $rows != 300"; }
+roots=$(awk -F, 'NR > 1 && $3 == -1' tree.csv | wc -l)
+[ "$roots" -eq 1 ] && passed=$((passed + 1)) || { failed=$((failed + 1)); echo "FAILED: tree has $roots roots"; }
+# The root's subtree is the whole set.
+root_size=$(awk -F, 'NR > 1 && $3 == -1 {print $5}' tree.csv)
+[ "$root_size" = "300" ] && passed=$((passed + 1)) || { failed=$((failed + 1)); echo "FAILED: root subtree $root_size"; }
+expect 0 "tree sum_inverse" -- "$cairn" tree --input "$data/scene_1.csv" --density sum_inverse --output tree2.csv
+expect 2 "tree unknown density" -- "$cairn" tree --input "$data/scene_1.csv" --density nearest
+# Three hand-checked points on a line: 0, 1, 3. Densities 1/4, 1/3, 1/5: point 1 is the root,
+# point 0 hangs on it with length 1, point 2 with length 2.
+printf 'x\n0\n1\n3\n' >line.csv
+expect 0 "tree by hand" -- "$cairn" tree --input line.csv --output line_tree.csv
+contains "tree by hand: point 0" line_tree.csv "^0,0.25,1,1,1$"
+contains "tree by hand: root" line_tree.csv "^1,0.333333333333333[0-9]*,-1,0,3$"
+contains "tree by hand: point 2" line_tree.csv "^2,0.2,1,2,1$"
+
+# ---- cairn cluster ---------------------------------------------------------------------------------
+expect 0 "cluster" -- "$cairn" cluster --input "$data/scene_3.csv" --output labels.csv --plot scene.svg
+contains "cluster labels header" labels.csv "index,label"
+contains "cluster JSON summary" out.txt '"clusters"'
+contains "cluster plot is SVG" scene.svg "<svg"
+expect 0 "cluster with inf L" -- "$cairn" cluster --input "$data/scene_3.csv" --L1 inf --L2 inf --passes 1
+expect 2 "cluster bad L" -- "$cairn" cluster --input "$data/scene_3.csv" --L1 banana
+expect 2 "cluster bad passes" -- "$cairn" cluster --input "$data/scene_3.csv" --passes 0
+expect 2 "cluster missing params file" -- "$cairn" cluster --input "$data/scene_3.csv" --params no_such.json
+printf '{"C1": 1, "bogus": 2}\n' >bad_params.json
+expect 2 "cluster unknown params key" -- "$cairn" cluster --input "$data/scene_3.csv" --params bad_params.json
+
+# ---- cairn train -----------------------------------------------------------------------------------
+{
+  echo "scene,$(head -1 "$data/scene_1.csv")"
+  for s in 1 2 3 4; do tail -n +2 "$data/scene_$s.csv" | sed "s/^/$s,/"; done
+} >scenes.csv
+expect 0 "train" -- "$cairn" train --input scenes.csv --scene-column scene --counts "$data/scene_counts.csv" \
+  --max-evaluations 60 --seed 3 --output params.json --quiet
+contains "train writes parameters" params.json '"min_members"'
+contains "train JSON summary" out.txt '"training_error"'
+expect 0 "cluster with trained params" -- "$cairn" cluster --input "$data/scene_2.csv" --params params.json
+cp out.txt first_train.txt
+"$cairn" train --input scenes.csv --scene-column scene --counts "$data/scene_counts.csv" --max-evaluations 60 \
+  --seed 3 --output params2.json --quiet >/dev/null 2>&1
+cmp -s params.json params2.json && passed=$((passed + 1)) || { failed=$((failed + 1)); echo "FAILED: train not reproducible"; }
+printf 'scene,count\n1,2\n2,3\n' >short_counts.csv
+expect 2 "train scene without count" -- "$cairn" train --input scenes.csv --scene-column scene --counts short_counts.csv
+expect 2 "train unknown scene column" -- "$cairn" train --input scenes.csv --scene-column room --counts "$data/scene_counts.csv"
