@@ -152,3 +152,17 @@ TEST_CASE("views of Eigen storage do not copy; expressions are evaluated", "[cor
   CHECK(range.data() == v[0].data());
   CHECK(range.point_stride() == 2);
 }
+
+// Derived Eigen expression types (VectorBlock from head()/segment()) are recognised as Eigen objects.
+static_assert(cairn::ValueSequence<decltype(std::declval<Eigen::VectorXd&>().head(3))>);
+static_assert(cairn::ValueSequence<decltype(std::declval<const Eigen::VectorXf&>().segment(1, 2))>);
+static_assert(cairn::StridedPointSet<decltype(std::declval<Eigen::MatrixXd&>().topRows(2))>);
+
+TEST_CASE("values_view of a vector segment", "[core][values]") {
+  Eigen::VectorXd v(5);
+  v << 1, 2, 3, 4, 5;
+  const auto view = cairn::values_view(v.segment(1, 3));
+  REQUIRE(view.size() == 3);
+  CHECK(view.span().data() == v.data() + 1);
+  CHECK(view[2] == 4.0);
+}

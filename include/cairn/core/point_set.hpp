@@ -123,8 +123,13 @@ class RangePoints {
 };
 
 namespace detail {
+// Any Eigen dense object. Tested by conversion to DenseBase<D>* for some D, because derived expression types
+// (VectorBlock, the result of head() and segment()) derive from DenseBase of their base class, not of themselves.
+template <class D>
+std::true_type eigen_dense_test(const Eigen::DenseBase<D>*);
+std::false_type eigen_dense_test(...);
 template <class T>
-concept eigen_dense = std::is_base_of_v<Eigen::DenseBase<std::remove_cvref_t<T>>, std::remove_cvref_t<T>>;
+concept eigen_dense = decltype(eigen_dense_test(std::declval<const std::remove_cvref_t<T>*>()))::value;
 
 template <class T>
 concept eigen_direct_access = eigen_dense<T> &&

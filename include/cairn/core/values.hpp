@@ -11,13 +11,13 @@
 #include <Eigen/Core>
 
 #include "cairn/core/error.hpp"
+#include "cairn/core/point_set.hpp"
 
 namespace cairn {
 
 namespace detail {
 template <class V>
-concept eigen_vector_like = std::is_base_of_v<Eigen::DenseBase<std::remove_cvref_t<V>>, std::remove_cvref_t<V>> &&
-    (std::remove_cvref_t<V>::IsVectorAtCompileTime != 0);
+concept eigen_vector_like = eigen_dense<V> &&(std::remove_cvref_t<V>::IsVectorAtCompileTime != 0);
 }  // namespace detail
 
 /// A one-dimensional sequence of values: a contiguous range or an Eigen vector (any storage).
