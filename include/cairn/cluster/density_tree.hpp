@@ -1,14 +1,20 @@
 // The density tree of Mundhenk et al. 2004 (§2.2): every point links to its nearest denser point.
-// O(d·n²) time, O(n) memory beyond the input (never an n×n matrix).
+// O(d·n²) time, O(n) memory beyond the input (never an n×n matrix); a blocked SIMD fast path for packed
+// float/double coordinates under Euclidean distance, chosen at compile time. See docs/density_tree.md.
 #pragma once
 
 #include <algorithm>
+#include <cmath>
+#include <concepts>
 #include <cstddef>
+#include <cstdint>
 #include <limits>
 #include <numeric>
+#include <string>
 #include <vector>
 
 #include "cairn/cluster/density.hpp"
+#include "cairn/cluster/detail/density_kernels.hpp"
 #include "cairn/core/error.hpp"
 #include "cairn/core/metric.hpp"
 #include "cairn/core/parallel.hpp"
@@ -20,24 +26,49 @@ struct DensityTreeOptions {
   Threads threads{};  // threads for the O(n²) passes; results are identical for any count
 };
 
+namespace detail {
+template <class T>
+concept density_fast_scalar = std::same_as<T, float> || std::same_as<T, double>;
+template <class M>
+concept density_fast_metric = std::same_as<M, Euclidean> || std::same_as<M, SquaredEuclidean>;
+}  // namespace detail
+
+/// True when DensityTree(points, metric) takes the fast path: float or double coordinates in strided storage
+/// (Eigen matrices, maps, blocks and expressions, contiguous ranges of packed points) under cairn::Euclidean or
+/// cairn::SquaredEuclidean. Any other combination takes the generic path, with the same summation order.
+template <class S, class Metric>
+concept DensityTreeFastPath =
+    StridedPointSet<S> && detail::density_fast_metric<Metric> && detail::density_fast_scalar<point_set_scalar_t<S>>;
+
 /// The tree: densities, the total order, parents, edge lengths and subtree sizes, as plain vectors.
 /// Node i's parent is denser than i; the root (the densest point) has parent `no_parent` and edge length 0.
 struct DensityTree {
   static constexpr std::size_t no_parent = std::numeric_limits<std::size_t>::max();
 
-  std::vector<double> density;          // ρ_i
-  std::vector<std::size_t> order;       // indices, densest first (ρ descending, then index ascending)
-  std::vector<std::size_t> rank;        // rank[order[r]] = r
-  std::vector<std::size_t> parent;      // nearest denser point (ties → lower index); no_parent for the root
-  std::vector<double> edge_length;      // δ(x_i, x_parent(i)); 0 for the root
+  std::vector<double> density;            // ρ_i
+  std::vector<std::size_t> order;         // indices, densest first (ρ descending, then index ascending)
+  std::vector<std::size_t> rank;          // rank[order[r]] = r
+  std::vector<std::size_t> parent;        // nearest denser point (ties → lower index); no_parent for the root
+  std::vector<double> edge_length;        // δ(x_i, x_parent(i)); 0 for the root
   std::vector<std::size_t> subtree_size;  // nodes in i's subtree, i included
 
   DensityTree() = default;
 
   /// Builds the tree of `points` under `metric` with the density `policy`.
-  /// Throws cairn::invalid_input for an empty set, inconsistent dimensions or non-finite coordinates.
+  /// - points: any cairn::PointSet (n ≥ 1; rows of an Eigen matrix are points). Not copied, except that the
+  ///   fast path packs the coordinates once (n·d scalars).
+  /// - metric: a symmetric distance; the density pass evaluates it once per unordered pair {i, j} as
+  ///   metric(x_min(i,j), x_max(i,j)), the parent pass as metric(x_child, x_candidate). Called concurrently from
+  ///   several threads, so it must be safe to call on const objects in parallel (so must the policy).
+  /// - policy: InverseSum (the paper's eq. 1.1), SumInverse, GaussianKernel or any DensityPolicy.
+  /// - options.threads: threads for the two O(n²) passes (0 = all); the result is bit-identical for any count.
+  /// Time O(d·n²): n(n−1)/2 distances for the densities, n(n−1)/2 for the parents. Memory O(n) beyond the input:
+  /// 2n doubles, at most (2t + 1)·n doubles of tile-row buffers for t threads, n·d scalars on the fast path, and
+  /// ~35 KB of stack per thread. Never an n × n matrix.
+  /// Throws cairn::invalid_input for an empty set, inconsistent dimensions, non-finite coordinates, a negative
+  /// thread count, or a policy that returns NaN; rethrows what the metric or the policy throws.
   template <PointSet S, class Metric = Euclidean, DensityPolicy Density = InverseSum>
-    requires MetricFor<Metric, point_set_point_t<S>>
+  requires MetricFor<Metric, point_set_point_t<S>>
   explicit DensityTree(const S& points, Metric metric = {}, Density policy = {}, DensityTreeOptions options = {});
 
   [[nodiscard]] std::size_t size() const noexcept { return parent.size(); }
@@ -74,64 +105,77 @@ inline void sort_by_density(DensityTree& tree) {
   for (std::size_t r = 0; r < n; ++r) tree.rank[tree.order[r]] = r;
 }
 
-/// The generic path: any point type, any metric. Each pass parallel over blocks of rows; each row's sum
-/// runs over j in index order, so results do not depend on the thread count.
+/// density = finish(sum), checked (a NaN would break the total order), then order and rank.
+template <class Density>
+void set_densities(DensityTree& tree, const std::vector<double>& sum, const Density& policy) {
+  const std::size_t n = sum.size();
+  tree.density.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double rho = static_cast<double>(policy.finish(sum[i]));
+    if (std::isnan(rho)) {
+      throw_invalid("cairn::DensityTree", "policy: density[" + std::to_string(i) + "]", rho,
+                    "the density policy must not produce NaN");
+    }
+    tree.density[i] = rho;
+  }
+  sort_by_density(tree);
+  tree.parent.assign(n, DensityTree::no_parent);
+  tree.edge_length.assign(n, 0.0);
+}
+
+/// The generic path: any point type, any metric, through the same tile loops (and so the same summation order)
+/// as the fast path. Each unordered pair is evaluated once in the density pass.
 template <class View, class Metric, class Density>
 void build_density_tree_generic(DensityTree& tree, const View& view, const Metric& metric, const Density& policy,
                                 int threads) {
   const std::size_t n = view.size();
-  constexpr std::size_t block = 64;
-  const std::size_t blocks = block_count(n, block);
-  tree.density.assign(n, 0.0);
-  parallel_for(
-      blocks,
-      [&](std::size_t b) {
-        const std::size_t end = std::min(n, (b + 1) * block);
-        for (std::size_t i = b * block; i < end; ++i) {
-          double sum = 0.0;
-          for (std::size_t j = 0; j < n; ++j) {
-            if (j != i) sum += static_cast<double>(policy.contribution(static_cast<double>(metric(view.point(i), view.point(j)))));
-          }
-          tree.density[i] = static_cast<double>(policy.finish(sum));
-        }
-      },
-      threads);
-  sort_by_density(tree);
-  tree.parent.assign(n, DensityTree::no_parent);
-  tree.edge_length.assign(n, 0.0);
-  parallel_for(
-      blocks,
-      [&](std::size_t b) {
-        const std::size_t end = std::min(n, (b + 1) * block);
-        for (std::size_t i = b * block; i < end; ++i) {
-          const std::size_t r = tree.rank[i];
-          if (r == 0) continue;
-          double best = std::numeric_limits<double>::infinity();
-          std::size_t best_j = DensityTree::no_parent;
-          for (std::size_t q = 0; q < r; ++q) {
-            const std::size_t j = tree.order[q];
-            const double dist = static_cast<double>(metric(view.point(i), view.point(j)));
-            if (dist < best || (dist == best && j < best_j)) {
-              best = dist;
-              best_j = j;
-            }
-          }
-          tree.parent[i] = best_j;
-          tree.edge_length[i] = best;
-        }
-      },
-      threads);
+  const MetricDistances<View, Metric> distances(view, metric, nullptr, n);
+  set_densities(tree, canonical_density_sums(distances, n, policy, threads), policy);
+  const MetricDistances<View, Metric> ranked(view, metric, tree.order.data(), n);
+  nearest_denser(ranked, n, tree.order.data(), threads, tree.parent, tree.edge_length);
+  finish_density_tree(tree);
+}
+
+/// The fast path: coordinates packed once in panels of 16 (original order for the densities, then density order
+/// for the parents, in the same buffer), distances by the SIMD kernel of PackedEuclidean.
+template <class T, bool Squared, class View, class Density>
+void build_density_tree_fast(DensityTree& tree, const View& view, const Density& policy, int threads) {
+  const std::size_t n = view.size();
+  if constexpr (sizeof(T) == 4) {
+    // Lane indices are 32-bit next to float distances; 2³² points would need 2⁶³ distance evaluations anyway.
+    if (n >= std::numeric_limits<std::uint32_t>::max()) {
+      throw_invalid("cairn::DensityTree", "points.size()", n, "must be below 2^32 - 1 for float coordinates");
+    }
+  }
+  // Below n²·d = 2²⁴ (n = 1024, d = 16; a 300-point, 14-dim scene is 1.3·10⁶) a tree takes about a millisecond
+  // or less on one core, while waking a second thread costs a scheduler time slice (measured 13-15 ms) on a
+  // loaded machine: stay on the calling thread. The result does not depend on the thread count.
+  if (static_cast<double>(n) * static_cast<double>(n) * static_cast<double>(view.dimension()) < 0x1p24) threads = 1;
+  PackedEuclidean<T, Squared> packed(n, view.dimension());
+  packed.pack(view, nullptr);
+  set_densities(tree, canonical_density_sums(packed, n, policy, threads), policy);
+  packed.pack(view, tree.order.data());
+  nearest_denser(packed, n, tree.order.data(), threads, tree.parent, tree.edge_length);
   finish_density_tree(tree);
 }
 
 }  // namespace detail
 
 template <PointSet S, class Metric, DensityPolicy Density>
-  requires MetricFor<Metric, point_set_point_t<S>>
-DensityTree::DensityTree(const S& points, Metric metric, Density policy, DensityTreeOptions options) {
+requires MetricFor<Metric, point_set_point_t<S>> DensityTree::DensityTree(const S& points, Metric metric,
+                                                                          Density policy, DensityTreeOptions options) {
   const auto& view = cairn::points(points);
   detail::validate_points("cairn::DensityTree", "points", view);
-  detail::build_density_tree_generic(*this, view, metric, policy, options.threads.count);
+  if (options.threads.count < 0) {
+    detail::throw_invalid("cairn::DensityTree", "options.threads.count", options.threads.count, "must be >= 0");
+  }
+  const int threads = resolve_threads(options.threads.count);
+  if constexpr (DensityTreeFastPath<S, Metric>) {
+    detail::build_density_tree_fast<point_set_scalar_t<S>, std::same_as<Metric, SquaredEuclidean>>(*this, view, policy,
+                                                                                                   threads);
+  } else {
+    detail::build_density_tree_generic(*this, view, metric, policy, threads);
+  }
 }
 
 }  // namespace cairn

@@ -1,0 +1,462 @@
+// The two O(n²) passes of the density tree (Mundhenk et al. 2004, §2.2) as blocked tile loops shared by the
+// generic path (any metric) and the fast path (packed float/double coordinates, Euclidean): densities with each
+// pair evaluated once in a summation order fixed by n alone, and nearest denser neighbours over a triangle.
+// The summation order and the tie rules are the determinism contract documented in docs/density_tree.md.
+#pragma once
+
+#include <algorithm>
+#include <atomic>
+#include <condition_variable>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <mutex>
+#include <type_traits>
+#include <vector>
+
+#include "cairn/cluster/detail/density_simd.hpp"
+#include "cairn/core/parallel.hpp"
+
+namespace cairn::detail {
+
+/// Lanes of the canonical sum: a row's contributions from one block are summed in 16 interleaved lanes.
+inline constexpr std::size_t density_lanes = 16;
+/// Points per block (a multiple of density_lanes). Part of the summation order, so fixed, not tuned per machine.
+inline constexpr std::size_t density_block = 128;
+
+static_assert(density_block % density_lanes == 0);
+
+/// Sum of 16 lane values by halving folds: v[l] += v[l + w] for w = 8, 4, 2, 1; returns the fold's v[0].
+inline double lane_tree(const double* v) noexcept {
+  double a[8];
+  for (std::size_t l = 0; l < 8; ++l) a[l] = v[l] + v[l + 8];
+  for (std::size_t l = 0; l < 4; ++l) a[l] += a[l + 4];
+  a[0] += a[2];
+  a[1] += a[3];
+  return a[0] + a[1];
+}
+
+/// lane_tree of each column of a 16×16 block (lanes are rows): the same folds, done row against row.
+/// Overwrites the block; the 16 results are its first row.
+inline void lane_tree_columns(double* block) noexcept {
+  for (std::size_t w = density_lanes / 2; w > 0; w /= 2) {
+    for (std::size_t r = 0; r < w; ++r) {
+      double* __restrict to = block + r * density_lanes;
+      const double* __restrict from = block + (r + w) * density_lanes;
+      for (std::size_t l = 0; l < density_lanes; ++l) to[l] += from[l];
+    }
+  }
+}
+
+/// The index type kept next to a distance of type T in SIMD lanes (the same width, so one mask blends both).
+template <class T>
+using lane_index_t = std::conditional_t<sizeof(T) == 4, std::uint32_t, std::uint64_t>;
+
+// ---- distance sources -------------------------------------------------------------------------------
+//
+// A distance source gives δ(row, column) for a micro-block of `rows` consecutive rows (row0 a multiple of
+// `rows`, the block inside one 16-aligned group) and the 16 columns of one panel (columns 16·panel … +15):
+//   using value_type = float | double;
+//   static constexpr std::size_t rows;            // divides 16
+//   static constexpr bool symmetric;              // block(i, j) and block(j, i) give the same bits
+//   void block(std::size_t row0, std::size_t panel, value_type* out) const;   // out[r * 16 + l]
+// Entries whose row or column is ≥ n are unspecified (the passes never read them as distances).
+
+/// Points packed in panels of 16 (panel p holds coordinate k of points 16p … 16p+15 at [p·16·d + 16k + l]),
+/// in the order given by `index` (or 0 … n−1), padded with zeros. Distances by direct differences,
+/// Σ_k (y_k − x_k)² accumulated in T in coordinate order (multiply-add fused where the target has FMA),
+/// then a correctly rounded square root unless Squared.
+template <class T, bool Squared>
+class PackedEuclidean {
+  using V = simd::Vec<T>;
+  using vector_type = typename V::type;
+  static constexpr std::size_t width = V::width;
+  static constexpr std::size_t vectors = density_lanes / width;    // registers per 16 columns
+  static constexpr std::size_t budget = simd::register_count / 2;  // accumulators kept in registers
+
+ public:
+  using value_type = T;
+  static constexpr std::size_t rows = std::clamp<std::size_t>(budget / vectors, 1, density_lanes);
+  static constexpr bool symmetric = true;  // δ(a, b) and δ(b, a) round the same: (y − x)² = (x − y)²
+  static_assert(density_lanes % width == 0 && density_lanes % rows == 0);
+
+  PackedEuclidean(std::size_t n, std::size_t d)
+      : n_(n), d_(d), data_(block_count(n, density_lanes) * density_lanes * d) {}
+
+  /// Packs view's points, slot s holding point index[s] (or s when index is null). O(n·d).
+  template <class View>
+  void pack(const View& view, const std::size_t* index) {
+    const std::size_t panels = block_count(n_, density_lanes);
+    for (std::size_t p = 0; p < panels; ++p) {
+      T* panel = data_.data() + p * density_lanes * d_;
+      for (std::size_t l = 0; l < density_lanes; ++l) {
+        const std::size_t s = p * density_lanes + l;
+        if (s >= n_) {
+          for (std::size_t k = 0; k < d_; ++k) panel[k * density_lanes + l] = T(0);
+          continue;
+        }
+        const std::size_t i = index == nullptr ? s : index[s];
+        for (std::size_t k = 0; k < d_; ++k) panel[k * density_lanes + l] = static_cast<T>(view.coordinate(i, k));
+      }
+    }
+  }
+
+  void block(std::size_t row0, std::size_t panel, T* out) const noexcept {
+    const T* x = data_.data() + (row0 / density_lanes) * density_lanes * d_ + row0 % density_lanes;
+    const T* y = data_.data() + panel * density_lanes * d_;
+    vector_type acc[rows][vectors];
+#pragma GCC unroll 16
+    for (std::size_t r = 0; r < rows; ++r) {
+#pragma GCC unroll 16
+      for (std::size_t v = 0; v < vectors; ++v) acc[r][v] = V::zero();
+    }
+    for (std::size_t k = 0; k < d_; ++k) {
+      vector_type yk[vectors];
+#pragma GCC unroll 16
+      for (std::size_t v = 0; v < vectors; ++v) yk[v] = V::load(y + k * density_lanes + v * width);
+      const T* xk = x + k * density_lanes;
+#pragma GCC unroll 16
+      for (std::size_t r = 0; r < rows; ++r) {
+        const vector_type xr = V::set1(xk[r]);
+#pragma GCC unroll 16
+        for (std::size_t v = 0; v < vectors; ++v) {
+          const vector_type t = V::sub(yk[v], xr);
+          acc[r][v] = V::mul_add(t, t, acc[r][v]);
+        }
+      }
+    }
+#pragma GCC unroll 16
+    for (std::size_t r = 0; r < rows; ++r) {
+#pragma GCC unroll 16
+      for (std::size_t v = 0; v < vectors; ++v) {
+        V::store(out + r * density_lanes + v * width, Squared ? acc[r][v] : V::sqrt(acc[r][v]));
+      }
+    }
+  }
+
+ private:
+  std::size_t n_;
+  std::size_t d_;
+  std::vector<T> data_;
+};
+
+/// Any point view and metric: δ(row, column) = metric(point(index[row]), point(index[column])) in double.
+template <class View, class Metric>
+class MetricDistances {
+ public:
+  using value_type = double;
+  static constexpr std::size_t rows = density_lanes;
+  static constexpr bool symmetric = false;  // a user metric need not be: use δ(min, max) for both
+
+  MetricDistances(const View& view, const Metric& metric, const std::size_t* index, std::size_t n) noexcept
+      : view_(&view), metric_(&metric), index_(index), n_(n) {}
+
+  void block(std::size_t row0, std::size_t panel, double* out) const {
+    for (std::size_t r = 0; r < rows; ++r) {
+      const std::size_t i = row0 + r;
+      for (std::size_t l = 0; l < density_lanes; ++l) {
+        const std::size_t j = panel * density_lanes + l;
+        out[r * density_lanes + l] =
+            (i < n_ && j < n_) ? static_cast<double>((*metric_)(view_->point(map(i)), view_->point(map(j)))) : 0.0;
+      }
+    }
+  }
+
+ private:
+  [[nodiscard]] std::size_t map(std::size_t s) const noexcept { return index_ == nullptr ? s : index_[s]; }
+  const View* view_;
+  const Metric* metric_;
+  const std::size_t* index_;
+  std::size_t n_;
+};
+
+// ---- the density pass -------------------------------------------------------------------------------
+
+/// row[e] += c and column[e] += c for c = contribution(double(distance[e])), e < Count (vectorisable: no aliasing).
+template <std::size_t Count, class Value, class Policy>
+inline void add_contributions(const Value* __restrict distance, double* __restrict row, double* __restrict column,
+                              const Policy& policy) {
+  for (std::size_t e = 0; e < Count; ++e) {
+    const double c = static_cast<double>(policy.contribution(static_cast<double>(distance[e])));
+    row[e] += c;
+    column[e] += c;
+  }
+}
+
+/// add_contributions for a micro-block at the data's edge, or the diagonal micro-block of a group (rows only):
+/// entry (r, l) counts iff r < rows_used, l < columns_used and, when Diagonal, r ≠ l. The others keep their
+/// accumulators' exact bits; in the rows used, their distances are replaced by distance[0] (a real pair's) before
+/// the policy sees them; rows from rows_used on are not touched.
+template <std::size_t Rows, bool Diagonal, class Value, class Policy>
+inline void add_contributions_masked(Value* __restrict distance, std::size_t rows_used, std::size_t columns_used,
+                                     double* __restrict row, double* __restrict column, const Policy& policy) {
+  constexpr std::size_t L = density_lanes;
+  const Value safe = distance[0];
+  for (std::size_t r = 0; r < rows_used; ++r) {
+    double* row_r = row + r * L;
+    Value* dist = distance + r * L;
+    for (std::size_t l = columns_used; l < L; ++l) dist[l] = safe;
+    if constexpr (Diagonal) dist[r] = safe;
+    for (std::size_t l = 0; l < L; ++l) {
+      const bool use = l < columns_used && (!Diagonal || l != r);
+      const double c = static_cast<double>(policy.contribution(static_cast<double>(dist[l])));
+      row_r[l] = use ? row_r[l] + c : row_r[l];
+      if constexpr (!Diagonal) column[r * L + l] = use ? column[r * L + l] + c : column[r * L + l];
+    }
+  }
+}
+
+/// sum[i] = Σ_{j≠i} policy.contribution(δ(i, j)) in the canonical order. With blocks of 128 points, i in block I:
+///   sum[i] = L_i + R_i,
+///   L_i = (…((0 + P(i,0)) + P(i,1)) … + P(i,I−1))            (blocks before i's own, ascending),
+///   R_i = (…(P(i,I) + P(i,I+1)) … + P(i,last))               (i's own block and those after, ascending),
+///   P(i,J) = lane_tree(lane), lane[l] = sequential double sum, over j ∈ J with j ≡ l (mod 16), j ≠ i, in
+///            ascending j, of contribution(double(δ(min(i,j), max(i,j)))).
+/// Each unordered pair is evaluated once. Work unit I is the tile row (I, J ≥ I): it computes R for the rows of
+/// block I and P(j, I) for every later column j, into a buffer. Units are claimed in ascending order and retired
+/// strictly in that order (adding the buffered P(j, I) to L_j, then R to the rows of I), so the sums do not depend
+/// on the scheduling. No barrier: a unit waits only when it runs `window` units ahead of the oldest unfinished one.
+/// O(n²) evaluations; memory O(n) + window·n doubles + per-thread scratch (~35 KB of stack).
+template <class Source, class Policy>
+std::vector<double> canonical_density_sums(const Source& source, std::size_t n, const Policy& policy, int threads) {
+  constexpr std::size_t L = density_lanes;
+  constexpr std::size_t B = density_block;
+  constexpr std::size_t R = Source::rows;
+  using value_type = typename Source::value_type;
+  std::vector<double> sum(n, 0.0);    // L_i, then L_i + R_i once i's unit retires
+  std::vector<double> right(n, 0.0);  // R_i
+  const std::size_t units = block_count(n, B);
+  // Units in flight at most: enough that a thread delayed on one unit does not stall the others at once.
+  const std::size_t window = std::min<std::size_t>(units, threads <= 1 ? 1 : 2 * static_cast<std::size_t>(threads) + 1);
+  std::vector<std::vector<double>> later(window);  // unit I's P(j, I) for j ≥ (I + 1)·B, at [j − (I + 1)·B]
+
+  // Tile (I, J ≥ I): adds P(i, J) to right[i] for the rows of I; for J > I writes P(j, I) to columns[j − j_begin].
+  auto tile = [&](std::size_t I, std::size_t J, double* columns_out) {
+    const bool diagonal = I == J;
+    const std::size_t i_begin = I * B;
+    const std::size_t j_begin = J * B;
+    const std::size_t groups = block_count(std::min(n, i_begin + B) - i_begin, L);
+    const std::size_t panels = block_count(std::min(n, j_begin + B) - j_begin, L);
+    alignas(64) double row_lanes[L * L];            // lanes of the 16 rows of the current group
+    alignas(64) double column_lanes[B / L][L * L];  // [panel][row lane][column]: lanes of the tile's columns
+    alignas(64) value_type distance[L * L];
+    for (std::size_t p = 0; p < panels; ++p) std::fill_n(column_lanes[p], L * L, 0.0);
+
+    for (std::size_t g = 0; g < groups; ++g) {
+      const std::size_t row0 = i_begin + g * L;
+      if (diagonal) {
+        // Rows of group g already have their terms from earlier groups, in column_lanes[g] (transposed).
+        for (std::size_t r = 0; r < L; ++r)
+          for (std::size_t l = 0; l < L; ++l) row_lanes[l * L + r] = column_lanes[g][r * L + l];
+        // The group against itself: each lane gets its one term; δ(min, max) from the upper triangle, the
+        // self-pairs and the padding masked out (given the self distance, so the policy sees a real distance).
+        for (std::size_t r0 = 0; r0 < L; r0 += R) source.block(row0 + r0, row0 / L, distance + r0 * L);
+        if constexpr (!Source::symmetric) {
+          for (std::size_t r = 1; r < L; ++r)
+            for (std::size_t l = 0; l < r; ++l) distance[r * L + l] = distance[l * L + r];
+        }
+        const std::size_t used = std::min(L, n - row0);
+        add_contributions_masked<L, true>(distance, used, used, row_lanes, nullptr, policy);
+      } else {
+        std::fill_n(row_lanes, L * L, 0.0);
+      }
+      for (std::size_t p = diagonal ? g + 1 : 0; p < panels; ++p) {
+        const std::size_t column0 = j_begin + p * L;
+        const bool edge = row0 + L > n || column0 + L > n;
+        double* columns = column_lanes[p];
+        for (std::size_t r0 = 0; r0 < L; r0 += R) {
+          source.block(row0 + r0, column0 / L, distance);
+          if (!edge) {
+            add_contributions<R * L>(distance, row_lanes + r0 * L, columns + r0 * L, policy);
+          } else {
+            if (row0 + r0 >= n) break;  // only padding rows from here
+            add_contributions_masked<R, false>(distance, std::min(R, n - row0 - r0), std::min(L, n - column0),
+                                               row_lanes + r0 * L, columns + r0 * L, policy);
+          }
+        }
+      }
+      for (std::size_t r = 0; r < L && row0 + r < n; ++r) {
+        const double p_iJ = lane_tree(row_lanes + r * L);
+        right[row0 + r] = diagonal ? p_iJ : right[row0 + r] + p_iJ;
+      }
+    }
+    if (!diagonal) {
+      for (std::size_t p = 0; p < panels; ++p) {
+        lane_tree_columns(column_lanes[p]);
+        for (std::size_t l = 0; l < L && j_begin + p * L + l < n; ++l) columns_out[p * L + l] = column_lanes[p][l];
+      }
+    }
+  };
+
+  std::mutex mutex;
+  std::condition_variable retired_changed;
+  std::size_t retired = 0;  // units 0 … retired−1 are folded into sum
+  std::vector<unsigned char> done(units, 0);
+  bool failed = false;
+  std::atomic<std::size_t> next{0};
+
+  auto retire = [&](std::size_t U) {  // called in ascending U, under the mutex
+    const std::size_t first_later = (U + 1) * B;
+    const double* buffer = later[U % window].data();
+    for (std::size_t j = first_later; j < n; ++j) sum[j] += buffer[j - first_later];
+    for (std::size_t i = U * B; i < std::min(n, first_later); ++i) sum[i] += right[i];
+  };
+
+  parallel_for(
+      units,
+      [&](std::size_t) {
+        const std::size_t I = next.fetch_add(1);  // claimed in ascending order, whatever order parallel_for runs
+        {
+          std::unique_lock lock(mutex);
+          retired_changed.wait(lock, [&] { return failed || I < retired + window; });
+          if (failed) return;
+        }
+        try {
+          std::vector<double>& buffer = later[I % window];
+          buffer.resize(n - std::min(n, (I + 1) * B));
+          for (std::size_t J = I; J < units; ++J) tile(I, J, J > I ? buffer.data() + (J - I - 1) * B : nullptr);
+        } catch (...) {
+          {
+            std::lock_guard lock(mutex);
+            failed = true;
+          }
+          retired_changed.notify_all();
+          throw;
+        }
+        {
+          std::lock_guard lock(mutex);
+          done[I] = 1;
+          while (retired < units && done[retired]) retire(retired++);
+        }
+        retired_changed.notify_all();
+      },
+      threads);
+  return sum;
+}
+
+// ---- the parent pass --------------------------------------------------------------------------------
+
+/// Lane-wise best[l], index[l] = min of (best[l], index[l]) and (distance[l], candidate[l]) in the order
+/// (distance, index), for the 16 lanes. SIMD where the target has it; exact ties take the scalar rule.
+template <class T, class Index>
+inline void update_nearest(const T* distance, const Index* candidate, T* best, Index* index) noexcept {
+  using V = simd::Vec<T>;
+  auto scalar = [&](std::size_t l) {
+    if (distance[l] < best[l] || (distance[l] == best[l] && candidate[l] < index[l])) {
+      best[l] = distance[l];
+      index[l] = candidate[l];
+    }
+  };
+  if constexpr (V::width > 1 && sizeof(Index) == sizeof(T)) {
+    for (std::size_t v = 0; v < density_lanes; v += V::width) {
+      const auto d = V::load(distance + v);
+      const auto b = V::load(best + v);
+      if (V::any(V::equal(d, b))) {
+        for (std::size_t l = v; l < v + V::width; ++l) scalar(l);
+        continue;
+      }
+      const auto take = V::less(d, b);
+      V::store(best + v, V::select(take, d, b));
+      V::store_bits(index + v, V::select(take, V::load_bits(candidate + v), V::load_bits(index + v)));
+    }
+  } else {
+    for (std::size_t l = 0; l < density_lanes; ++l) scalar(l);
+  }
+}
+
+/// For row slots 0 … rows−1 whose ranks rank_of(slot) ascend, and the points in density order as columns
+/// (column q = the point of rank q, index[q] its original index): for each row, the argmin over ranks
+/// q < rank_of(slot) of (δ(row, q), index[q]) lexicographically — the nearest denser point, ties to the lower
+/// original index — written to parent[index[rank]] and edge[index[rank]]. block(slot0, panel, out) gives the
+/// distances of `R` row slots against a column panel. The minimum of a total order does not depend on the
+/// visiting order, so the result is the same for any thread count. Row blocks are independent (largest first).
+template <std::size_t R, class Value, class Block, class RankOf>
+void nearest_denser_rows(std::size_t rows, const RankOf& rank_of, const Block& block, std::size_t n,
+                         const std::size_t* index, int threads, std::vector<std::size_t>& parent,
+                         std::vector<double>& edge) {
+  constexpr std::size_t L = density_lanes;
+  constexpr std::size_t B = density_block;
+  using lane_index = lane_index_t<Value>;
+  constexpr lane_index none = std::numeric_limits<lane_index>::max();
+  constexpr Value infinity = std::numeric_limits<Value>::infinity();
+  const std::size_t blocks = block_count(rows, B);
+
+  parallel_for(
+      blocks,
+      [&](std::size_t b) {
+        const std::size_t I = blocks - 1 - b;
+        const std::size_t slot_begin = I * B;
+        const std::size_t slot_end = std::min(rows, slot_begin + B);
+        const std::size_t groups = block_count(slot_end - slot_begin, L);
+        alignas(64) Value best[B * L];
+        alignas(64) lane_index best_index[B * L];
+        alignas(64) Value distance[L * L];
+        alignas(64) lane_index column_index[L];
+        std::fill_n(best, B * L, infinity);
+        std::fill_n(best_index, B * L, none);
+        const std::size_t panels = block_count(rank_of(slot_end - 1), L);  // columns of rank < the highest row rank
+        for (std::size_t p = 0; p < panels; ++p) {
+          const std::size_t column0 = p * L;
+          for (std::size_t l = 0; l < L; ++l) {
+            column_index[l] = column0 + l < n ? static_cast<lane_index>(index[column0 + l]) : none;
+          }
+          for (std::size_t g = 0; g < groups; ++g) {
+            const std::size_t slot0 = slot_begin + g * L;
+            const std::size_t last = std::min(slot_end, slot0 + L) - 1;
+            if (column0 >= rank_of(last)) continue;  // no row of the group has a candidate in this panel
+            const bool edge_block = slot0 + L > slot_end || column0 + L > rank_of(slot0);
+            for (std::size_t r0 = 0; r0 < L; r0 += R) {
+              block(slot0 + r0, p, distance);
+              for (std::size_t r = 0; r < R; ++r) {
+                const std::size_t slot = slot0 + r0 + r;
+                if (slot >= slot_end) break;
+                Value* lane_best = best + (slot - slot_begin) * L;
+                lane_index* lane_best_index = best_index + (slot - slot_begin) * L;
+                const Value* dist = distance + r * L;
+                if (!edge_block) {
+                  update_nearest(dist, column_index, lane_best, lane_best_index);
+                } else {
+                  const std::size_t rank = rank_of(slot);  // only the columns denser than this row
+                  for (std::size_t l = 0; l < L && column0 + l < rank; ++l) {
+                    if (dist[l] < lane_best[l] || (dist[l] == lane_best[l] && column_index[l] < lane_best_index[l])) {
+                      lane_best[l] = dist[l];
+                      lane_best_index[l] = column_index[l];
+                    }
+                  }
+                }
+              }
+            }
+          }
+        }
+        for (std::size_t slot = slot_begin; slot < slot_end; ++slot) {
+          const std::size_t rank = rank_of(slot);
+          if (rank == 0) continue;
+          const Value* lane_best = best + (slot - slot_begin) * L;
+          const lane_index* lane_best_index = best_index + (slot - slot_begin) * L;
+          Value d = lane_best[0];
+          lane_index j = lane_best_index[0];
+          for (std::size_t l = 1; l < L; ++l) {
+            if (lane_best[l] < d || (lane_best[l] == d && lane_best_index[l] < j)) {
+              d = lane_best[l];
+              j = lane_best_index[l];
+            }
+          }
+          parent[index[rank]] = static_cast<std::size_t>(j);
+          edge[index[rank]] = static_cast<double>(d);
+        }
+      },
+      threads);
+}
+
+/// nearest_denser_rows for every point, the source in density order serving as rows and columns.
+/// O(n²/2) evaluations.
+template <class Source>
+void nearest_denser(const Source& source, std::size_t n, const std::size_t* index, int threads,
+                    std::vector<std::size_t>& parent, std::vector<double>& edge) {
+  nearest_denser_rows<Source::rows, typename Source::value_type>(
+      n, [](std::size_t slot) { return slot; },
+      [&](std::size_t slot0, std::size_t panel, typename Source::value_type* out) { source.block(slot0, panel, out); },
+      n, index, threads, parent, edge);
+}
+
+}  // namespace cairn::detail

@@ -1,0 +1,263 @@
+// A minimal vector abstraction for the density-tree kernels: load, store, broadcast, subtract, multiply-add
+// and a correctly rounded square root, for float and double, in the widest registers the build targets
+// (AVX-512, AVX/AVX2, SSE2, AArch64 NEON, or plain scalars). Every operation is one IEEE-754 operation per
+// lane, except that multiply-add is fused where the target has FMA (Eigen's packet psqrt is not used: under
+// EIGEN_FAST_MATH it is an approximation).
+#pragma once
+
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+
+#if defined(__AVX512F__) || defined(__AVX__) || defined(__SSE2__) || defined(_M_X64) || \
+    (defined(_M_IX86_FP) && _M_IX86_FP >= 2)
+#include <immintrin.h>
+#endif
+#if defined(__ARM_NEON) && defined(__aarch64__)
+#include <arm_neon.h>
+#endif
+
+namespace cairn::detail::simd {
+
+/// Vec<T>: `type` (the register), `width` (lanes), and the static operations below.
+/// `mul_add(a, b, c)` is a·b + c, fused (one rounding) wherever the target has FMA, two roundings otherwise.
+/// Measured on Zen 5: the unfused form halves the distance kernel's speed (subtraction and addition then
+/// compete for the two FP-add pipes), so the kernels fuse; docs/density_tree.md says what that means for
+/// agreement with the generic path.
+/// With width > 1 also: `mask`, less / equal (ordered), any, select(m, a, b) = m ? a : b per lane, and
+/// load_bits / store_bits, which move the bit patterns of unsigned integers of T's size through T registers.
+template <class T>
+struct Vec;
+
+// CAIRN_DENSITY_SCALAR_KERNELS forces the portable scalar fallback (to test it on any machine).
+#if defined(CAIRN_DENSITY_SCALAR_KERNELS)
+#define CAIRN_DETAIL_DENSITY_SCALAR 1
+#elif defined(__AVX512F__)
+inline constexpr int register_count = 32;
+
+template <>
+struct Vec<float> {
+  using type = __m512;
+  static constexpr std::size_t width = 16;
+  static type load(const float* p) noexcept { return _mm512_loadu_ps(p); }
+  static void store(float* p, type a) noexcept { _mm512_storeu_ps(p, a); }
+  static type set1(float x) noexcept { return _mm512_set1_ps(x); }
+  static type zero() noexcept { return _mm512_setzero_ps(); }
+  static type sub(type a, type b) noexcept { return _mm512_sub_ps(a, b); }
+  static type mul_add(type a, type b, type c) noexcept { return _mm512_fmadd_ps(a, b, c); }
+  // The masked form with a full mask is the same vsqrtps; the plain one trips GCC 12's -Wuninitialized.
+  static type sqrt(type a) noexcept { return _mm512_maskz_sqrt_ps(static_cast<__mmask16>(0xFFFF), a); }
+  using mask = __mmask16;
+  static mask less(type a, type b) noexcept { return _mm512_cmp_ps_mask(a, b, _CMP_LT_OQ); }
+  static mask equal(type a, type b) noexcept { return _mm512_cmp_ps_mask(a, b, _CMP_EQ_OQ); }
+  static bool any(mask m) noexcept { return m != 0; }
+  static type select(mask m, type a, type b) noexcept { return _mm512_mask_blend_ps(m, b, a); }
+  static type load_bits(const std::uint32_t* p) noexcept { return _mm512_castsi512_ps(_mm512_loadu_si512(p)); }
+  static void store_bits(std::uint32_t* p, type a) noexcept { _mm512_storeu_si512(p, _mm512_castps_si512(a)); }
+};
+
+template <>
+struct Vec<double> {
+  using type = __m512d;
+  static constexpr std::size_t width = 8;
+  static type load(const double* p) noexcept { return _mm512_loadu_pd(p); }
+  static void store(double* p, type a) noexcept { _mm512_storeu_pd(p, a); }
+  static type set1(double x) noexcept { return _mm512_set1_pd(x); }
+  static type zero() noexcept { return _mm512_setzero_pd(); }
+  static type sub(type a, type b) noexcept { return _mm512_sub_pd(a, b); }
+  static type mul_add(type a, type b, type c) noexcept { return _mm512_fmadd_pd(a, b, c); }
+  static type sqrt(type a) noexcept { return _mm512_maskz_sqrt_pd(static_cast<__mmask8>(0xFF), a); }
+  using mask = __mmask8;
+  static mask less(type a, type b) noexcept { return _mm512_cmp_pd_mask(a, b, _CMP_LT_OQ); }
+  static mask equal(type a, type b) noexcept { return _mm512_cmp_pd_mask(a, b, _CMP_EQ_OQ); }
+  static bool any(mask m) noexcept { return m != 0; }
+  static type select(mask m, type a, type b) noexcept { return _mm512_mask_blend_pd(m, b, a); }
+  static type load_bits(const std::uint64_t* p) noexcept { return _mm512_castsi512_pd(_mm512_loadu_si512(p)); }
+  static void store_bits(std::uint64_t* p, type a) noexcept { _mm512_storeu_si512(p, _mm512_castpd_si512(a)); }
+};
+
+#elif defined(__AVX__)
+inline constexpr int register_count = 16;
+
+template <>
+struct Vec<float> {
+  using type = __m256;
+  static constexpr std::size_t width = 8;
+  static type load(const float* p) noexcept { return _mm256_loadu_ps(p); }
+  static void store(float* p, type a) noexcept { _mm256_storeu_ps(p, a); }
+  static type set1(float x) noexcept { return _mm256_set1_ps(x); }
+  static type zero() noexcept { return _mm256_setzero_ps(); }
+  static type sub(type a, type b) noexcept { return _mm256_sub_ps(a, b); }
+#if defined(__FMA__)
+  static type mul_add(type a, type b, type c) noexcept { return _mm256_fmadd_ps(a, b, c); }
+#else
+  static type mul_add(type a, type b, type c) noexcept { return _mm256_add_ps(_mm256_mul_ps(a, b), c); }
+#endif
+  static type sqrt(type a) noexcept { return _mm256_sqrt_ps(a); }
+  using mask = __m256;
+  static mask less(type a, type b) noexcept { return _mm256_cmp_ps(a, b, _CMP_LT_OQ); }
+  static mask equal(type a, type b) noexcept { return _mm256_cmp_ps(a, b, _CMP_EQ_OQ); }
+  static bool any(mask m) noexcept { return _mm256_movemask_ps(m) != 0; }
+  static type select(mask m, type a, type b) noexcept { return _mm256_blendv_ps(b, a, m); }
+  static type load_bits(const std::uint32_t* p) noexcept {
+    return _mm256_castsi256_ps(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(p)));
+  }
+  static void store_bits(std::uint32_t* p, type a) noexcept {
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(p), _mm256_castps_si256(a));
+  }
+};
+
+template <>
+struct Vec<double> {
+  using type = __m256d;
+  static constexpr std::size_t width = 4;
+  static type load(const double* p) noexcept { return _mm256_loadu_pd(p); }
+  static void store(double* p, type a) noexcept { _mm256_storeu_pd(p, a); }
+  static type set1(double x) noexcept { return _mm256_set1_pd(x); }
+  static type zero() noexcept { return _mm256_setzero_pd(); }
+  static type sub(type a, type b) noexcept { return _mm256_sub_pd(a, b); }
+#if defined(__FMA__)
+  static type mul_add(type a, type b, type c) noexcept { return _mm256_fmadd_pd(a, b, c); }
+#else
+  static type mul_add(type a, type b, type c) noexcept { return _mm256_add_pd(_mm256_mul_pd(a, b), c); }
+#endif
+  static type sqrt(type a) noexcept { return _mm256_sqrt_pd(a); }
+  using mask = __m256d;
+  static mask less(type a, type b) noexcept { return _mm256_cmp_pd(a, b, _CMP_LT_OQ); }
+  static mask equal(type a, type b) noexcept { return _mm256_cmp_pd(a, b, _CMP_EQ_OQ); }
+  static bool any(mask m) noexcept { return _mm256_movemask_pd(m) != 0; }
+  static type select(mask m, type a, type b) noexcept { return _mm256_blendv_pd(b, a, m); }
+  static type load_bits(const std::uint64_t* p) noexcept {
+    return _mm256_castsi256_pd(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(p)));
+  }
+  static void store_bits(std::uint64_t* p, type a) noexcept {
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(p), _mm256_castpd_si256(a));
+  }
+};
+
+#elif defined(__SSE2__) || defined(_M_X64) || (defined(_M_IX86_FP) && _M_IX86_FP >= 2)
+inline constexpr int register_count = 16;
+
+template <>
+struct Vec<float> {
+  using type = __m128;
+  static constexpr std::size_t width = 4;
+  static type load(const float* p) noexcept { return _mm_loadu_ps(p); }
+  static void store(float* p, type a) noexcept { _mm_storeu_ps(p, a); }
+  static type set1(float x) noexcept { return _mm_set1_ps(x); }
+  static type zero() noexcept { return _mm_setzero_ps(); }
+  static type sub(type a, type b) noexcept { return _mm_sub_ps(a, b); }
+#if defined(__FMA__)
+  static type mul_add(type a, type b, type c) noexcept { return _mm_fmadd_ps(a, b, c); }
+#else
+  static type mul_add(type a, type b, type c) noexcept { return _mm_add_ps(_mm_mul_ps(a, b), c); }
+#endif
+  static type sqrt(type a) noexcept { return _mm_sqrt_ps(a); }
+  using mask = __m128;
+  static mask less(type a, type b) noexcept { return _mm_cmplt_ps(a, b); }
+  static mask equal(type a, type b) noexcept { return _mm_cmpeq_ps(a, b); }
+  static bool any(mask m) noexcept { return _mm_movemask_ps(m) != 0; }
+  static type select(mask m, type a, type b) noexcept { return _mm_or_ps(_mm_and_ps(m, a), _mm_andnot_ps(m, b)); }
+  static type load_bits(const std::uint32_t* p) noexcept {
+    return _mm_castsi128_ps(_mm_loadu_si128(reinterpret_cast<const __m128i*>(p)));
+  }
+  static void store_bits(std::uint32_t* p, type a) noexcept {
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(p), _mm_castps_si128(a));
+  }
+};
+
+template <>
+struct Vec<double> {
+  using type = __m128d;
+  static constexpr std::size_t width = 2;
+  static type load(const double* p) noexcept { return _mm_loadu_pd(p); }
+  static void store(double* p, type a) noexcept { _mm_storeu_pd(p, a); }
+  static type set1(double x) noexcept { return _mm_set1_pd(x); }
+  static type zero() noexcept { return _mm_setzero_pd(); }
+  static type sub(type a, type b) noexcept { return _mm_sub_pd(a, b); }
+#if defined(__FMA__)
+  static type mul_add(type a, type b, type c) noexcept { return _mm_fmadd_pd(a, b, c); }
+#else
+  static type mul_add(type a, type b, type c) noexcept { return _mm_add_pd(_mm_mul_pd(a, b), c); }
+#endif
+  static type sqrt(type a) noexcept { return _mm_sqrt_pd(a); }
+  using mask = __m128d;
+  static mask less(type a, type b) noexcept { return _mm_cmplt_pd(a, b); }
+  static mask equal(type a, type b) noexcept { return _mm_cmpeq_pd(a, b); }
+  static bool any(mask m) noexcept { return _mm_movemask_pd(m) != 0; }
+  static type select(mask m, type a, type b) noexcept { return _mm_or_pd(_mm_and_pd(m, a), _mm_andnot_pd(m, b)); }
+  static type load_bits(const std::uint64_t* p) noexcept {
+    return _mm_castsi128_pd(_mm_loadu_si128(reinterpret_cast<const __m128i*>(p)));
+  }
+  static void store_bits(std::uint64_t* p, type a) noexcept {
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(p), _mm_castpd_si128(a));
+  }
+};
+
+#elif defined(__ARM_NEON) && defined(__aarch64__)
+inline constexpr int register_count = 32;
+
+template <>
+struct Vec<float> {
+  using type = float32x4_t;
+  static constexpr std::size_t width = 4;
+  static type load(const float* p) noexcept { return vld1q_f32(p); }
+  static void store(float* p, type a) noexcept { vst1q_f32(p, a); }
+  static type set1(float x) noexcept { return vdupq_n_f32(x); }
+  static type zero() noexcept { return vdupq_n_f32(0.0f); }
+  static type sub(type a, type b) noexcept { return vsubq_f32(a, b); }
+  static type mul_add(type a, type b, type c) noexcept { return vfmaq_f32(c, a, b); }
+  static type sqrt(type a) noexcept { return vsqrtq_f32(a); }
+  using mask = uint32x4_t;
+  static mask less(type a, type b) noexcept { return vcltq_f32(a, b); }
+  static mask equal(type a, type b) noexcept { return vceqq_f32(a, b); }
+  static bool any(mask m) noexcept { return vmaxvq_u32(m) != 0; }
+  static type select(mask m, type a, type b) noexcept { return vbslq_f32(m, a, b); }
+  static type load_bits(const std::uint32_t* p) noexcept { return vreinterpretq_f32_u32(vld1q_u32(p)); }
+  static void store_bits(std::uint32_t* p, type a) noexcept { vst1q_u32(p, vreinterpretq_u32_f32(a)); }
+};
+
+template <>
+struct Vec<double> {
+  using type = float64x2_t;
+  static constexpr std::size_t width = 2;
+  static type load(const double* p) noexcept { return vld1q_f64(p); }
+  static void store(double* p, type a) noexcept { vst1q_f64(p, a); }
+  static type set1(double x) noexcept { return vdupq_n_f64(x); }
+  static type zero() noexcept { return vdupq_n_f64(0.0); }
+  static type sub(type a, type b) noexcept { return vsubq_f64(a, b); }
+  static type mul_add(type a, type b, type c) noexcept { return vfmaq_f64(c, a, b); }
+  static type sqrt(type a) noexcept { return vsqrtq_f64(a); }
+  using mask = uint64x2_t;
+  static mask less(type a, type b) noexcept { return vcltq_f64(a, b); }
+  static mask equal(type a, type b) noexcept { return vceqq_f64(a, b); }
+  static bool any(mask m) noexcept { return vmaxvq_u32(vreinterpretq_u32_u64(m)) != 0; }
+  static type select(mask m, type a, type b) noexcept { return vbslq_f64(m, a, b); }
+  static type load_bits(const std::uint64_t* p) noexcept { return vreinterpretq_f64_u64(vld1q_u64(p)); }
+  static void store_bits(std::uint64_t* p, type a) noexcept { vst1q_u64(p, vreinterpretq_u64_f64(a)); }
+};
+
+#else
+#define CAIRN_DETAIL_DENSITY_SCALAR 1
+#endif
+
+#if defined(CAIRN_DETAIL_DENSITY_SCALAR)
+inline constexpr int register_count = 16;
+
+/// Scalar fallback: one lane; the compiler may still vectorise the loops around it. No mask operations: the
+/// parent pass uses its scalar loop when width == 1.
+template <class T>
+struct Vec {
+  using type = T;
+  static constexpr std::size_t width = 1;
+  static type load(const T* p) noexcept { return *p; }
+  static void store(T* p, type a) noexcept { *p = a; }
+  static type set1(T x) noexcept { return x; }
+  static type zero() noexcept { return T(0); }
+  static type sub(type a, type b) noexcept { return a - b; }
+  static type mul_add(type a, type b, type c) noexcept { return a * b + c; }
+  static type sqrt(type a) noexcept { return std::sqrt(a); }
+};
+#endif
+
+}  // namespace cairn::detail::simd
