@@ -49,3 +49,30 @@ cmp -s params.json params2.json && passed=$((passed + 1)) || { failed=$((failed 
 printf 'scene,count\n1,2\n2,3\n' >short_counts.csv
 expect 2 "train scene without count" -- "$cairn" train --input scenes.csv --scene-column scene --counts short_counts.csv
 expect 2 "train unknown scene column" -- "$cairn" train --input scenes.csv --scene-column room --counts "$data/scene_counts.csv"
+
+# ---- cairn roc -------------------------------------------------------------------------------------
+roc_data=$data/roc_discrepancy.csv
+expect 0 "roc" -- "$cairn" roc --input "$roc_data" --score discrepancy_mm --label obstacle --max-fpr 0.1 \
+  --output roc.csv --plot roc.svg
+for key in '"n"' '"positives"' '"negatives"' '"auc"' '"auc_se_hanley_mcneil"' '"auc_var_delong"' '"auc_ci_delong"' \
+  '"partial_auc"' '"average_precision"' '"best_threshold"'; do
+  contains "roc JSON key $key" out.txt "$key"
+done
+contains "roc curve columns" roc.csv "threshold,fall_out,recall,precision"
+contains "roc plot is SVG" roc.svg "<svg"
+expect 0 "roc zones" -- "$cairn" roc --input "$roc_data" --score discrepancy_mm --label obstacle --zone zone --reject 1:20:85
+contains "roc zones JSON" out.txt '"zones"'
+expect 0 "roc bootstrap" -- "$cairn" roc --input "$roc_data" --score discrepancy_mm --label obstacle --bootstrap 50 --seed 4
+cp out.txt boot1.txt
+"$cairn" roc --input "$roc_data" --score discrepancy_mm --label obstacle --bootstrap 50 --seed 4 >boot2.txt 2>/dev/null
+cmp -s boot1.txt boot2.txt && passed=$((passed + 1)) || { failed=$((failed + 1)); echo "FAILED: roc bootstrap not reproducible"; }
+expect 0 "roc compare" -- "$cairn" roc compare --input "$roc_data" --score discrepancy_mm --score2 discrepancy_mm \
+  --label obstacle
+contains "roc compare JSON" out.txt '"auc2"'
+printf 's,l\n0.1,0\n0.4,0\n0.35,1\n0.8,1\n' >tiny.csv
+expect 0 "roc known vector" -- "$cairn" roc --input tiny.csv --score s --label l
+contains "roc known vector AUC 0.75" out.txt '"auc": 0.75'
+printf 's,l\n0.1,1\n0.4,1\n' >one_class.csv
+expect 2 "roc one class" -- "$cairn" roc --input one_class.csv --score s --label l
+expect 2 "roc unknown column" -- "$cairn" roc --input tiny.csv --score nope --label l
+expect 2 "roc bad max-fpr" -- "$cairn" roc --input tiny.csv --score s --label l --max-fpr 1.5
