@@ -32,19 +32,9 @@
 #endif
 
 #include "cairn/core/error.hpp"
+#include "cairn/io/detail/errors.hpp"
 
 namespace cairn::io {
-
-// cairn::io::detail hides cairn::detail inside cairn::io; bring the shared error helpers in.
-namespace detail {
-using cairn::detail::format_value;
-using cairn::detail::require;
-using cairn::detail::require_all_finite;
-using cairn::detail::require_finite;
-using cairn::detail::require_non_empty;
-using cairn::detail::require_same_size;
-using cairn::detail::throw_invalid;
-}  // namespace detail
 
 /// A CSV file that cannot be read: the message is "FILE:LINE:COLUMN: problem" (or "FILE: problem" when
 /// there is no position, e.g. the file cannot be opened). Lines and columns are 1-based; columns count

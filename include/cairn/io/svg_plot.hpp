@@ -20,19 +20,9 @@
 #include <vector>
 
 #include "cairn/core/error.hpp"
+#include "cairn/io/detail/errors.hpp"
 
 namespace cairn::io {
-
-// cairn::io::detail hides cairn::detail inside cairn::io; bring the shared error helpers in.
-namespace detail {
-using cairn::detail::format_value;
-using cairn::detail::require;
-using cairn::detail::require_all_finite;
-using cairn::detail::require_finite;
-using cairn::detail::require_non_empty;
-using cairn::detail::require_same_size;
-using cairn::detail::throw_invalid;
-}  // namespace detail
 
 /// How one series is drawn. An empty colour takes the next palette colour; an empty label leaves the series
 /// out of the legend.
