@@ -38,6 +38,25 @@ foreach(dir ${CAIRN_TEST_DIRS})
   set_tests_properties(${component} PROPERTIES LABELS unit)
 endforeach()
 
+# The density tree's SIMD kernels are chosen at compile time, and the suite above is built for the baseline ISA
+# (SSE2 on x86-64). The same test file runs again with the widest kernels this machine has (-march=native:
+# AVX-512 on the project's machines) and with the portable scalar fallback.
+include(CheckCXXCompilerFlag)
+check_cxx_compiler_flag(-march=native CAIRN_HAS_MARCH_NATIVE)
+set(CAIRN_KERNEL_TEST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/cluster/density_tree_test.cpp)
+if(CAIRN_HAS_MARCH_NATIVE)
+  add_executable(cairn_test_density_kernels_native ${CAIRN_KERNEL_TEST_SOURCES})
+  target_link_libraries(cairn_test_density_kernels_native PRIVATE cairn_test_support)
+  target_compile_options(cairn_test_density_kernels_native PRIVATE -march=native)
+  add_test(NAME cluster.kernels_native COMMAND cairn_test_density_kernels_native --order lex)
+  set_tests_properties(cluster.kernels_native PROPERTIES LABELS unit)
+endif()
+add_executable(cairn_test_density_kernels_scalar ${CAIRN_KERNEL_TEST_SOURCES})
+target_link_libraries(cairn_test_density_kernels_scalar PRIVATE cairn_test_support)
+target_compile_definitions(cairn_test_density_kernels_scalar PRIVATE CAIRN_DENSITY_SCALAR_KERNELS=1)
+add_test(NAME cluster.kernels_scalar COMMAND cairn_test_density_kernels_scalar --order lex)
+set_tests_properties(cluster.kernels_scalar PROPERTIES LABELS unit)
+
 add_subdirectory(headers)
 add_subdirectory(consumers)
 

@@ -28,7 +28,14 @@ struct InverseSum {
 /// The authors' released code: ρ_i = Σ_{j≠i, δ>0} 1/δ(x_i, x_j) (coincident points contribute nothing).
 struct SumInverse {
   static constexpr const char* name = "sum_inverse";
-  static constexpr double contribution(double distance) noexcept { return distance > 0.0 ? 1.0 / distance : 0.0; }
+  // Quiet comparisons and a division by a safe value, then a select: nothing here can raise an FP exception, so
+  // GCC if-converts and vectorises the density pass's loop over it (with `distance > 0.0 ? 1.0 / distance : 0.0`
+  // it keeps a scalar division per pair: 16x slower on Zen 5).
+  static double contribution(double distance) noexcept {
+    const bool positive = std::isgreater(distance, 0.0);
+    const double inverse = 1.0 / (positive ? distance : 1.0);
+    return positive ? inverse : 0.0;
+  }
   static constexpr double finish(double sum) noexcept { return sum; }
 };
 

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <bit>
 #include <condition_variable>
 #include <cstddef>
 #include <cstdint>
@@ -102,6 +103,50 @@ class PackedEuclidean {
   }
 
   void block(std::size_t row0, std::size_t panel, T* out) const noexcept {
+    compute(row0, panel, [&](std::size_t r, std::size_t v, vector_type distance) {
+      V::store(out + r * density_lanes + v * width, distance);
+    });
+  }
+
+  /// The parent pass's update — update_nearest for each of the `rows` rows against the panel — without a trip
+  /// through memory: best / best_index hold the rows' 16 lane-wise bests, row r at [r·16]. With Partial, row r
+  /// takes only its first valid[r] columns (0 … 16).
+  static constexpr bool fused_nearest = V::width > 1;
+  template <bool Partial, class Index>
+  void nearest(std::size_t row0, std::size_t panel, const Index* candidate, T* best, Index* best_index,
+               const std::size_t* valid = nullptr) const noexcept requires(sizeof(Index) == sizeof(T)) {
+    compute(row0, panel, [&](std::size_t r, std::size_t v, vector_type d) {
+      const std::size_t first = v * width;
+      const std::size_t count = Partial ? std::min(valid[r], density_lanes) : density_lanes;
+      if (Partial && first >= count) return;
+      T* b_at = best + r * density_lanes + first;
+      Index* i_at = best_index + r * density_lanes + first;
+      const vector_type b = V::load(b_at);
+      if (V::any(V::equal(d, b))) {  // an exact tie somewhere: the scalar rule
+        alignas(64) T lane[width];
+        V::store(lane, d);
+        for (std::size_t l = 0; l < width && first + l < count; ++l) {
+          const Index c = candidate[first + l];
+          if (lane[l] < b_at[l] || (lane[l] == b_at[l] && c < i_at[l])) {
+            b_at[l] = lane[l];
+            i_at[l] = c;
+          }
+        }
+        return;
+      }
+      auto take = V::less(d, b);
+      if constexpr (Partial) {
+        if (first + width > count) take = V::both(take, V::lanes_below(count - first));
+      }
+      V::store(b_at, V::select(take, d, b));
+      V::store_bits(i_at, V::select(take, V::load_bits(candidate + first), V::load_bits(i_at)));
+    });
+  }
+
+ private:
+  /// δ for `rows` rows from row0 against the panel's 16 columns, handed to sink(r, v, register of `width` lanes).
+  template <class Sink>
+  void compute(std::size_t row0, std::size_t panel, Sink&& sink) const noexcept {
     const T* x = data_.data() + (row0 / density_lanes) * density_lanes * d_ + row0 % density_lanes;
     const T* y = data_.data() + panel * density_lanes * d_;
     vector_type acc[rows][vectors];
@@ -128,9 +173,7 @@ class PackedEuclidean {
 #pragma GCC unroll 16
     for (std::size_t r = 0; r < rows; ++r) {
 #pragma GCC unroll 16
-      for (std::size_t v = 0; v < vectors; ++v) {
-        V::store(out + r * density_lanes + v * width, Squared ? acc[r][v] : V::sqrt(acc[r][v]));
-      }
+      for (std::size_t v = 0; v < vectors; ++v) sink(r, v, Squared ? acc[r][v] : V::sqrt(acc[r][v]));
     }
   }
 
@@ -184,24 +227,29 @@ inline void add_contributions(const Value* __restrict distance, double* __restri
 }
 
 /// add_contributions for a micro-block at the data's edge, or the diagonal micro-block of a group (rows only):
-/// entry (r, l) counts iff r < rows_used, l < columns_used and, when Diagonal, r ≠ l. The others keep their
-/// accumulators' exact bits; in the rows used, their distances are replaced by distance[0] (a real pair's) before
-/// the policy sees them; rows from rows_used on are not touched.
+/// entry (r, l) counts iff r < rows_used, l < columns_used and, when Diagonal, r ≠ l; rows from rows_used on are
+/// not touched. The policy sees only real pairs' distances (an entry that does not count is given distance[0]'s),
+/// and an entry that does not count adds +0.0, which keeps its accumulator's bits: an accumulator starts at +0.0
+/// and a sum of doubles that starts at +0.0 is never −0.0 under round-to-nearest, so x + (+0.0) = x.
+/// Branch-free, so it vectorises like add_contributions.
 template <std::size_t Rows, bool Diagonal, class Value, class Policy>
-inline void add_contributions_masked(Value* __restrict distance, std::size_t rows_used, std::size_t columns_used,
+inline void add_contributions_masked(const Value* __restrict distance, std::size_t rows_used, std::size_t columns_used,
                                      double* __restrict row, double* __restrict column, const Policy& policy) {
   constexpr std::size_t L = density_lanes;
-  const Value safe = distance[0];
+  // The selects are done on the bits: GCC will not if-convert a select between doubles that may trap (signalling
+  // NaNs, under its default -ftrapping-math), and this loop is hot for small inputs.
+  const auto bits = [](double x) { return std::bit_cast<std::uint64_t>(x); };
+  const std::uint64_t safe = bits(static_cast<double>(distance[0]));
   for (std::size_t r = 0; r < rows_used; ++r) {
-    double* row_r = row + r * L;
-    Value* dist = distance + r * L;
-    for (std::size_t l = columns_used; l < L; ++l) dist[l] = safe;
-    if constexpr (Diagonal) dist[r] = safe;
+    double* __restrict row_r = row + r * L;
+    const Value* __restrict dist = distance + r * L;
     for (std::size_t l = 0; l < L; ++l) {
-      const bool use = l < columns_used && (!Diagonal || l != r);
-      const double c = static_cast<double>(policy.contribution(static_cast<double>(dist[l])));
-      row_r[l] = use ? row_r[l] + c : row_r[l];
-      if constexpr (!Diagonal) column[r * L + l] = use ? column[r * L + l] + c : column[r * L + l];
+      const bool use = (l < columns_used) & (!Diagonal | (l != r));
+      const std::uint64_t keep = use ? ~std::uint64_t{0} : std::uint64_t{0};
+      const double value = std::bit_cast<double>((bits(static_cast<double>(dist[l])) & keep) | (safe & ~keep));
+      const double add = std::bit_cast<double>(bits(static_cast<double>(policy.contribution(value))) & keep);
+      row_r[l] += add;
+      if constexpr (!Diagonal) column[r * L + l] += add;
     }
   }
 }
@@ -275,9 +323,13 @@ std::vector<double> canonical_density_sums(const Source& source, std::size_t n, 
           }
         }
       }
+      // P(i, J) = lane_tree of each row: transposed, so that the 16 rows fold together (the same additions).
+      alignas(64) double folded[L * L];
+      for (std::size_t r = 0; r < L; ++r)
+        for (std::size_t l = 0; l < L; ++l) folded[l * L + r] = row_lanes[r * L + l];
+      lane_tree_columns(folded);
       for (std::size_t r = 0; r < L && row0 + r < n; ++r) {
-        const double p_iJ = lane_tree(row_lanes + r * L);
-        right[row0 + r] = diagonal ? p_iJ : right[row0 + r] + p_iJ;
+        right[row0 + r] = diagonal ? folded[r] : right[row0 + r] + folded[r];
       }
     }
     if (!diagonal) {
@@ -337,25 +389,31 @@ std::vector<double> canonical_density_sums(const Source& source, std::size_t n, 
 // ---- the parent pass --------------------------------------------------------------------------------
 
 /// Lane-wise best[l], index[l] = min of (best[l], index[l]) and (distance[l], candidate[l]) in the order
-/// (distance, index), for the 16 lanes. SIMD where the target has it; exact ties take the scalar rule.
-template <class T, class Index>
-inline void update_nearest(const T* distance, const Index* candidate, T* best, Index* index) noexcept {
+/// (distance, index), for the lanes l < valid of 16 (the others are left alone). SIMD where the target has it;
+/// exact ties take the scalar rule. Partial: valid may be below 16 (the lanes from valid on are masked off).
+template <bool Partial, class T, class Index>
+inline void update_nearest(const T* distance, const Index* candidate, T* best, Index* index,
+                           std::size_t valid = density_lanes) noexcept {
   using V = simd::Vec<T>;
   auto scalar = [&](std::size_t l) {
-    if (distance[l] < best[l] || (distance[l] == best[l] && candidate[l] < index[l])) {
+    if (l < valid && (distance[l] < best[l] || (distance[l] == best[l] && candidate[l] < index[l]))) {
       best[l] = distance[l];
       index[l] = candidate[l];
     }
   };
   if constexpr (V::width > 1 && sizeof(Index) == sizeof(T)) {
     for (std::size_t v = 0; v < density_lanes; v += V::width) {
+      if (Partial && v >= valid) break;
       const auto d = V::load(distance + v);
       const auto b = V::load(best + v);
       if (V::any(V::equal(d, b))) {
         for (std::size_t l = v; l < v + V::width; ++l) scalar(l);
         continue;
       }
-      const auto take = V::less(d, b);
+      auto take = V::less(d, b);
+      if constexpr (Partial) {
+        if (v + V::width > valid) take = V::both(take, V::lanes_below(valid - v));
+      }
       V::store(best + v, V::select(take, d, b));
       V::store_bits(index + v, V::select(take, V::load_bits(candidate + v), V::load_bits(index + v)));
     }
@@ -370,10 +428,14 @@ inline void update_nearest(const T* distance, const Index* candidate, T* best, I
 /// original index — written to parent[index[rank]] and edge[index[rank]]. block(slot0, panel, out) gives the
 /// distances of `R` row slots against a column panel. The minimum of a total order does not depend on the
 /// visiting order, so the result is the same for any thread count. Row blocks are independent (largest first).
-template <std::size_t R, class Value, class Block, class RankOf>
+/// Blocks on the triangle's edge (the diagonal panel, the last partial group) mask the columns that are not
+/// denser in registers.
+/// fused.operator()<Partial>(slot0, panel, column_index, best, best_index, valid), when fused is not nullptr,
+/// does block + update in one step (see PackedEuclidean::nearest).
+template <std::size_t R, class Value, class Block, class RankOf, class Fused = std::nullptr_t>
 void nearest_denser_rows(std::size_t rows, const RankOf& rank_of, const Block& block, std::size_t n,
                          const std::size_t* index, int threads, std::vector<std::size_t>& parent,
-                         std::vector<double>& edge) {
+                         std::vector<double>& edge, const Fused& fused = nullptr) {
   constexpr std::size_t L = density_lanes;
   constexpr std::size_t B = density_block;
   using lane_index = lane_index_t<Value>;
@@ -405,6 +467,24 @@ void nearest_denser_rows(std::size_t rows, const RankOf& rank_of, const Block& b
             const std::size_t last = std::min(slot_end, slot0 + L) - 1;
             if (column0 >= rank_of(last)) continue;  // no row of the group has a candidate in this panel
             const bool edge_block = slot0 + L > slot_end || column0 + L > rank_of(slot0);
+            if constexpr (!std::is_same_v<Fused, std::nullptr_t>) {
+              for (std::size_t r0 = 0; r0 < L; r0 += R) {
+                Value* row_best = best + (slot0 + r0 - slot_begin) * L;
+                lane_index* row_best_index = best_index + (slot0 + r0 - slot_begin) * L;
+                if (!edge_block) {
+                  fused.template operator()<false>(slot0 + r0, p, column_index, row_best, row_best_index, nullptr);
+                } else {
+                  std::size_t valid[R];  // columns denser than each row (none for the rows past the block)
+                  for (std::size_t r = 0; r < R; ++r) {
+                    const std::size_t slot = slot0 + r0 + r;
+                    const std::size_t rank = slot < slot_end ? rank_of(slot) : 0;
+                    valid[r] = rank > column0 ? std::min(L, rank - column0) : 0;
+                  }
+                  fused.template operator()<true>(slot0 + r0, p, column_index, row_best, row_best_index, valid);
+                }
+              }
+              continue;
+            }
             for (std::size_t r0 = 0; r0 < L; r0 += R) {
               block(slot0 + r0, p, distance);
               for (std::size_t r = 0; r < R; ++r) {
@@ -414,14 +494,11 @@ void nearest_denser_rows(std::size_t rows, const RankOf& rank_of, const Block& b
                 lane_index* lane_best_index = best_index + (slot - slot_begin) * L;
                 const Value* dist = distance + r * L;
                 if (!edge_block) {
-                  update_nearest(dist, column_index, lane_best, lane_best_index);
+                  update_nearest<false>(dist, column_index, lane_best, lane_best_index);
                 } else {
                   const std::size_t rank = rank_of(slot);  // only the columns denser than this row
-                  for (std::size_t l = 0; l < L && column0 + l < rank; ++l) {
-                    if (dist[l] < lane_best[l] || (dist[l] == lane_best[l] && column_index[l] < lane_best_index[l])) {
-                      lane_best[l] = dist[l];
-                      lane_best_index[l] = column_index[l];
-                    }
+                  if (rank > column0) {
+                    update_nearest<true>(dist, column_index, lane_best, lane_best_index, std::min(L, rank - column0));
                   }
                 }
               }
@@ -453,10 +530,19 @@ void nearest_denser_rows(std::size_t rows, const RankOf& rank_of, const Block& b
 template <class Source>
 void nearest_denser(const Source& source, std::size_t n, const std::size_t* index, int threads,
                     std::vector<std::size_t>& parent, std::vector<double>& edge) {
-  nearest_denser_rows<Source::rows, typename Source::value_type>(
-      n, [](std::size_t slot) { return slot; },
-      [&](std::size_t slot0, std::size_t panel, typename Source::value_type* out) { source.block(slot0, panel, out); },
-      n, index, threads, parent, edge);
+  using value_type = typename Source::value_type;
+  const auto rank_of = [](std::size_t slot) { return slot; };
+  const auto block = [&](std::size_t slot0, std::size_t panel, value_type* out) { source.block(slot0, panel, out); };
+  if constexpr (requires { requires Source::fused_nearest; }) {
+    const auto fused = [&]<bool Partial>(std::size_t slot0, std::size_t panel,
+                                         const lane_index_t<value_type>* candidate, value_type* best,
+                                         lane_index_t<value_type>* best_index, const std::size_t* valid) {
+      source.template nearest<Partial>(slot0, panel, candidate, best, best_index, valid);
+    };
+    nearest_denser_rows<Source::rows, value_type>(n, rank_of, block, n, index, threads, parent, edge, fused);
+  } else {
+    nearest_denser_rows<Source::rows, value_type>(n, rank_of, block, n, index, threads, parent, edge);
+  }
 }
 
 }  // namespace cairn::detail

@@ -24,7 +24,8 @@ namespace cairn::detail::simd {
 /// Measured on Zen 5: the unfused form halves the distance kernel's speed (subtraction and addition then
 /// compete for the two FP-add pipes), so the kernels fuse; docs/density_tree.md says what that means for
 /// agreement with the generic path.
-/// With width > 1 also: `mask`, less / equal (ordered), any, select(m, a, b) = m ? a : b per lane, and
+/// With width > 1 also: `mask`, less / equal (ordered), any, select(m, a, b) = m ? a : b per lane, both (and),
+/// lanes_below(k) (lanes 0 … k−1 set, 0 < k < width), and
 /// load_bits / store_bits, which move the bit patterns of unsigned integers of T's size through T registers.
 template <class T>
 struct Vec;
@@ -52,6 +53,8 @@ struct Vec<float> {
   static mask equal(type a, type b) noexcept { return _mm512_cmp_ps_mask(a, b, _CMP_EQ_OQ); }
   static bool any(mask m) noexcept { return m != 0; }
   static type select(mask m, type a, type b) noexcept { return _mm512_mask_blend_ps(m, b, a); }
+  static mask both(mask a, mask b) noexcept { return static_cast<mask>(a & b); }
+  static mask lanes_below(std::size_t k) noexcept { return static_cast<mask>((1u << k) - 1u); }  // 0 < k < 16
   static type load_bits(const std::uint32_t* p) noexcept { return _mm512_castsi512_ps(_mm512_loadu_si512(p)); }
   static void store_bits(std::uint32_t* p, type a) noexcept { _mm512_storeu_si512(p, _mm512_castps_si512(a)); }
 };
@@ -72,6 +75,8 @@ struct Vec<double> {
   static mask equal(type a, type b) noexcept { return _mm512_cmp_pd_mask(a, b, _CMP_EQ_OQ); }
   static bool any(mask m) noexcept { return m != 0; }
   static type select(mask m, type a, type b) noexcept { return _mm512_mask_blend_pd(m, b, a); }
+  static mask both(mask a, mask b) noexcept { return static_cast<mask>(a & b); }
+  static mask lanes_below(std::size_t k) noexcept { return static_cast<mask>((1u << k) - 1u); }  // 0 < k < 8
   static type load_bits(const std::uint64_t* p) noexcept { return _mm512_castsi512_pd(_mm512_loadu_si512(p)); }
   static void store_bits(std::uint64_t* p, type a) noexcept { _mm512_storeu_si512(p, _mm512_castpd_si512(a)); }
 };
@@ -99,6 +104,10 @@ struct Vec<float> {
   static mask equal(type a, type b) noexcept { return _mm256_cmp_ps(a, b, _CMP_EQ_OQ); }
   static bool any(mask m) noexcept { return _mm256_movemask_ps(m) != 0; }
   static type select(mask m, type a, type b) noexcept { return _mm256_blendv_ps(b, a, m); }
+  static mask both(mask a, mask b) noexcept { return _mm256_and_ps(a, b); }
+  static mask lanes_below(std::size_t k) noexcept {
+    return _mm256_cmp_ps(_mm256_setr_ps(0, 1, 2, 3, 4, 5, 6, 7), _mm256_set1_ps(static_cast<float>(k)), _CMP_LT_OQ);
+  }
   static type load_bits(const std::uint32_t* p) noexcept {
     return _mm256_castsi256_ps(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(p)));
   }
@@ -127,6 +136,10 @@ struct Vec<double> {
   static mask equal(type a, type b) noexcept { return _mm256_cmp_pd(a, b, _CMP_EQ_OQ); }
   static bool any(mask m) noexcept { return _mm256_movemask_pd(m) != 0; }
   static type select(mask m, type a, type b) noexcept { return _mm256_blendv_pd(b, a, m); }
+  static mask both(mask a, mask b) noexcept { return _mm256_and_pd(a, b); }
+  static mask lanes_below(std::size_t k) noexcept {
+    return _mm256_cmp_pd(_mm256_setr_pd(0, 1, 2, 3), _mm256_set1_pd(static_cast<double>(k)), _CMP_LT_OQ);
+  }
   static type load_bits(const std::uint64_t* p) noexcept {
     return _mm256_castsi256_pd(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(p)));
   }
@@ -158,6 +171,10 @@ struct Vec<float> {
   static mask equal(type a, type b) noexcept { return _mm_cmpeq_ps(a, b); }
   static bool any(mask m) noexcept { return _mm_movemask_ps(m) != 0; }
   static type select(mask m, type a, type b) noexcept { return _mm_or_ps(_mm_and_ps(m, a), _mm_andnot_ps(m, b)); }
+  static mask both(mask a, mask b) noexcept { return _mm_and_ps(a, b); }
+  static mask lanes_below(std::size_t k) noexcept {
+    return _mm_cmplt_ps(_mm_setr_ps(0, 1, 2, 3), _mm_set1_ps(static_cast<float>(k)));
+  }
   static type load_bits(const std::uint32_t* p) noexcept {
     return _mm_castsi128_ps(_mm_loadu_si128(reinterpret_cast<const __m128i*>(p)));
   }
@@ -186,6 +203,10 @@ struct Vec<double> {
   static mask equal(type a, type b) noexcept { return _mm_cmpeq_pd(a, b); }
   static bool any(mask m) noexcept { return _mm_movemask_pd(m) != 0; }
   static type select(mask m, type a, type b) noexcept { return _mm_or_pd(_mm_and_pd(m, a), _mm_andnot_pd(m, b)); }
+  static mask both(mask a, mask b) noexcept { return _mm_and_pd(a, b); }
+  static mask lanes_below(std::size_t k) noexcept {
+    return _mm_cmplt_pd(_mm_setr_pd(0, 1), _mm_set1_pd(static_cast<double>(k)));
+  }
   static type load_bits(const std::uint64_t* p) noexcept {
     return _mm_castsi128_pd(_mm_loadu_si128(reinterpret_cast<const __m128i*>(p)));
   }
@@ -213,6 +234,11 @@ struct Vec<float> {
   static mask equal(type a, type b) noexcept { return vceqq_f32(a, b); }
   static bool any(mask m) noexcept { return vmaxvq_u32(m) != 0; }
   static type select(mask m, type a, type b) noexcept { return vbslq_f32(m, a, b); }
+  static mask both(mask a, mask b) noexcept { return vandq_u32(a, b); }
+  static mask lanes_below(std::size_t k) noexcept {
+    const float iota[4] = {0, 1, 2, 3};
+    return vcltq_f32(vld1q_f32(iota), vdupq_n_f32(static_cast<float>(k)));
+  }
   static type load_bits(const std::uint32_t* p) noexcept { return vreinterpretq_f32_u32(vld1q_u32(p)); }
   static void store_bits(std::uint32_t* p, type a) noexcept { vst1q_u32(p, vreinterpretq_u32_f32(a)); }
 };
@@ -233,6 +259,11 @@ struct Vec<double> {
   static mask equal(type a, type b) noexcept { return vceqq_f64(a, b); }
   static bool any(mask m) noexcept { return vmaxvq_u32(vreinterpretq_u32_u64(m)) != 0; }
   static type select(mask m, type a, type b) noexcept { return vbslq_f64(m, a, b); }
+  static mask both(mask a, mask b) noexcept { return vandq_u64(a, b); }
+  static mask lanes_below(std::size_t k) noexcept {
+    const double iota[2] = {0, 1};
+    return vcltq_f64(vld1q_f64(iota), vdupq_n_f64(static_cast<double>(k)));
+  }
   static type load_bits(const std::uint64_t* p) noexcept { return vreinterpretq_f64_u64(vld1q_u64(p)); }
   static void store_bits(std::uint64_t* p, type a) noexcept { vst1q_u64(p, vreinterpretq_u64_f64(a)); }
 };
