@@ -25,7 +25,7 @@ file(GLOB CAIRN_TEST_DIRS LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURREN
 foreach(dir ${CAIRN_TEST_DIRS})
   get_filename_component(component ${dir} NAME)
   if(NOT IS_DIRECTORY ${dir} OR component STREQUAL "support" OR component STREQUAL "consumers"
-     OR component STREQUAL "headers" OR component STREQUAL "fixtures")
+     OR component STREQUAL "headers" OR component STREQUAL "fixtures" OR component STREQUAL "cli_support")
     continue()
   endif()
   file(GLOB sources CONFIGURE_DEPENDS ${dir}/*.cpp)
@@ -37,6 +37,15 @@ foreach(dir ${CAIRN_TEST_DIRS})
   add_test(NAME ${component} COMMAND cairn_test_${component} --order lex)
   set_tests_properties(${component} PROPERTIES LABELS unit)
 endforeach()
+
+# The cairn tool's helpers (examples/cli/*.hpp) with unit tests of their own; they need nlohmann_json.
+find_package(nlohmann_json 3 REQUIRED)
+file(GLOB CAIRN_CLI_SUPPORT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli_support/*.cpp)
+add_executable(cairn_test_cli_support ${CAIRN_CLI_SUPPORT_TESTS})
+target_include_directories(cairn_test_cli_support PRIVATE ${PROJECT_SOURCE_DIR}/examples/cli)
+target_link_libraries(cairn_test_cli_support PRIVATE cairn_test_support nlohmann_json::nlohmann_json)
+add_test(NAME cli_support COMMAND cairn_test_cli_support --order lex)
+set_tests_properties(cli_support PROPERTIES LABELS unit)
 
 # The density tree's SIMD kernels are chosen at compile time, and the suite above is built for the baseline ISA
 # (SSE2 on x86-64). The same test file runs again with the widest kernels this machine has (-march=native:
