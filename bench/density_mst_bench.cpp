@@ -217,11 +217,19 @@ BENCHMARK(BM_prune_checked)->RangeMultiplier(10)->Range(1000, 1000000)->Unit(ben
 
 class RatioReporter : public benchmark::ConsoleReporter {
  public:
+  // By name without "/repeats:N": the fastest repetition, or the median when only aggregates are reported.
   std::map<std::string, double> seconds;
   void ReportRuns(const std::vector<Run>& runs) override {
     for (const Run& run : runs) {
-      if (run.run_type == Run::RT_Iteration && !run.error_occurred) {
-        seconds[run.benchmark_name()] = run.cpu_accumulated_time / static_cast<double>(run.iterations);
+      if (run.error_occurred) continue;
+      std::string name = run.run_name.str();
+      if (const auto at = name.find("/repeats:"); at != std::string::npos) name.erase(at);
+      const double t = run.cpu_accumulated_time / static_cast<double>(run.iterations);
+      if (run.run_type == Run::RT_Iteration) {
+        const auto [it, inserted] = seconds.emplace(name, t);
+        if (!inserted) it->second = std::min(it->second, t);
+      } else if (run.aggregate_name == "median") {
+        seconds.emplace(name, t);
       }
     }
     ConsoleReporter::ReportRuns(runs);
@@ -243,8 +251,8 @@ int main(int argc, char** argv) {
   const double naive = get("BM_scene_naive_reference");
   // CPU time: the machine is shared, and every benchmark here runs on one thread.
   std::printf(
-      "\nCPU time per call. Scene 300 x 14, tree + 2 passes, 1 thread (target <= 50 us; paper: < 200 ms on an "
-      "Athlon 1400):\n");
+      "\nCPU time per call (fastest repetition, or the median of the aggregates). Scene 300 x 14, tree + 2 passes, 1 thread (target <= 50 us; paper: "
+      "< 200 ms on an Athlon 1400); nan = not run:\n");
   for (const char* name : {"BM_scene_end_to_end_float", "BM_scene_end_to_end_double", "BM_scene_clusterer_fit"}) {
     std::printf("  %-30s %8.1f us   naive reference / this = %5.1fx\n", name, get(name) * 1e6, naive / get(name));
   }
