@@ -251,7 +251,8 @@ int main(int argc, char** argv) {
   const double naive = get("BM_scene_naive_reference");
   // CPU time: the machine is shared, and every benchmark here runs on one thread.
   std::printf(
-      "\nCPU time per call (fastest repetition, or the median of the aggregates). Scene 300 x 14, tree + 2 passes, 1 thread (target <= 50 us; paper: "
+      "\nCPU time per call (fastest repetition, or the median of the aggregates). Scene 300 x 14, tree + 2 passes, 1 "
+      "thread (target <= 50 us; paper: "
       "< 200 ms on an Athlon 1400); nan = not run:\n");
   for (const char* name : {"BM_scene_end_to_end_float", "BM_scene_end_to_end_double", "BM_scene_clusterer_fit"}) {
     std::printf("  %-30s %8.1f us   naive reference / this = %5.1fx\n", name, get(name) * 1e6, naive / get(name));

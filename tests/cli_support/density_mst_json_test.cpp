@@ -106,18 +106,24 @@ TEST_CASE("density-MST JSON: missing keys keep the base values", "[cli][json]") 
 TEST_CASE("density-MST JSON: bad files and values are rejected naming the source and the key", "[cli][json]") {
   CHECK(message_of([] { (void)density_mst_parameters_from_json(json::array(), "p.json"); }) ==
         "p.json: parameters: must be a JSON object");
-  CHECK(message_of([] { (void)density_mst_parameters_from_json(json{{"C3", 1}}, "p.json"); }) ==
-        "p.json: key = \"C3\": is not a parameter (expected C1 K1 L1 C2 K2 L2 min_members passes density)");
-  CHECK(message_of([] { (void)density_mst_parameters_from_json(json{{"C1", "inf"}}, "p.json"); }) ==
-        "p.json: C1 = \"inf\": must be a number");
-  CHECK(message_of([] { (void)density_mst_parameters_from_json(json{{"L2", "big"}}, "p.json"); }) ==
-        "p.json: L2 = \"big\": must be a number or \"inf\"");
-  CHECK(message_of([] { (void)density_mst_parameters_from_json(json{{"passes", 1.5}}, "p.json"); }) ==
-        "p.json: passes = 1.5: must be an integer");
-  CHECK(message_of([] { (void)density_mst_parameters_from_json(json{{"passes", 0}}, "p.json"); }) ==
-        "p.json: passes = 0: must be in [1, 1000]");
-  CHECK(message_of([] { (void)density_mst_parameters_from_json(json{{"density", 3}}, "p.json"); }) ==
-        "p.json: density = 3: must be \"inverse_sum\" or \"sum_inverse\"");
+  CHECK(message_of([] {
+          (void)density_mst_parameters_from_json(json{{"C3", 1}}, "p.json");
+        }) == "p.json: key = \"C3\": is not a parameter (expected C1 K1 L1 C2 K2 L2 min_members passes density)");
+  CHECK(message_of([] {
+          (void)density_mst_parameters_from_json(json{{"C1", "inf"}}, "p.json");
+        }) == "p.json: C1 = \"inf\": must be a number");
+  CHECK(message_of([] {
+          (void)density_mst_parameters_from_json(json{{"L2", "big"}}, "p.json");
+        }) == "p.json: L2 = \"big\": must be a number or \"inf\"");
+  CHECK(message_of([] {
+          (void)density_mst_parameters_from_json(json{{"passes", 1.5}}, "p.json");
+        }) == "p.json: passes = 1.5: must be an integer");
+  CHECK(message_of([] {
+          (void)density_mst_parameters_from_json(json{{"passes", 0}}, "p.json");
+        }) == "p.json: passes = 0: must be in [1, 1000]");
+  CHECK(message_of([] {
+          (void)density_mst_parameters_from_json(json{{"density", 3}}, "p.json");
+        }) == "p.json: density = 3: must be \"inverse_sum\" or \"sum_inverse\"");
   // Values the clusterer itself rejects (a negative hard length) come through its own validation.
   const std::string negative = message_of([] { (void)density_mst_parameters_from_json(json{{"L1", -1.0}}, "p.json"); });
   CHECK(negative.rfind("p.json: ", 0) == 0);
