@@ -11,25 +11,15 @@
 #include <string>
 
 #include "support/catch.hpp"
+#include "support/messages.hpp"
 
 namespace {
 
 using cairn::DensityMstParameters;
 using cairn::cli::density_mst_parameters_from_json;
 using cairn::cli::density_mst_parameters_to_json;
+using cairn::testing::invalid_input_message;
 using nlohmann::json;
-
-/// The message of the cairn::invalid_input that f throws (fails the test if it throws nothing or another type).
-template <class F>
-std::string message_of(F&& f) {
-  try {
-    f();
-  } catch (const cairn::invalid_input& e) {
-    return e.what();
-  }
-  FAIL("expected cairn::invalid_input");
-  return {};
-}
 
 bool same(const DensityMstParameters& a, const DensityMstParameters& b) {
   return a.C1 == b.C1 && a.K1 == b.K1 && a.L1 == b.L1 && a.C2 == b.C2 && a.K2 == b.K2 && a.L2 == b.L2 &&
@@ -104,41 +94,44 @@ TEST_CASE("density-MST JSON: missing keys keep the base values", "[cli][json]") 
 }
 
 TEST_CASE("density-MST JSON: bad files and values are rejected naming the source and the key", "[cli][json]") {
-  CHECK(message_of([] { (void)density_mst_parameters_from_json(json::array(), "p.json"); }) ==
+  CHECK(invalid_input_message([] { (void)density_mst_parameters_from_json(json::array(), "p.json"); }) ==
         "p.json: parameters: must be a JSON object");
-  CHECK(message_of([] {
+  CHECK(invalid_input_message([] {
           (void)density_mst_parameters_from_json(json{{"C3", 1}}, "p.json");
         }) == "p.json: key = \"C3\": is not a parameter (expected C1 K1 L1 C2 K2 L2 min_members passes density)");
-  CHECK(message_of([] {
+  CHECK(invalid_input_message([] {
           (void)density_mst_parameters_from_json(json{{"C1", "inf"}}, "p.json");
         }) == "p.json: C1 = \"inf\": must be a number");
-  CHECK(message_of([] {
+  CHECK(invalid_input_message([] {
           (void)density_mst_parameters_from_json(json{{"L2", "big"}}, "p.json");
         }) == "p.json: L2 = \"big\": must be a number or \"inf\"");
-  CHECK(message_of([] {
+  CHECK(invalid_input_message([] {
           (void)density_mst_parameters_from_json(json{{"passes", 1.5}}, "p.json");
         }) == "p.json: passes = 1.5: must be an integer");
-  CHECK(message_of([] {
+  CHECK(invalid_input_message([] {
           (void)density_mst_parameters_from_json(json{{"passes", 0}}, "p.json");
         }) == "p.json: passes = 0: must be in [1, 1000]");
-  CHECK(message_of([] {
+  CHECK(invalid_input_message([] {
           (void)density_mst_parameters_from_json(json{{"density", 3}}, "p.json");
         }) == "p.json: density = 3: must be \"inverse_sum\" or \"sum_inverse\"");
   // Values the clusterer itself rejects (a negative hard length) come through its own validation.
-  const std::string negative = message_of([] { (void)density_mst_parameters_from_json(json{{"L1", -1.0}}, "p.json"); });
+  const std::string negative = invalid_input_message([] {
+    (void)density_mst_parameters_from_json(json{{"L1", -1.0}}, "p.json");
+  });
   CHECK(negative.rfind("p.json: ", 0) == 0);
   CHECK(negative.find("L1") != std::string::npos);
 
   const auto missing = temporary("does_not_exist.json");
   std::filesystem::remove(missing);
-  CHECK(message_of([&] { (void)cairn::cli::read_density_mst_parameters(missing.string()); }) ==
+  CHECK(invalid_input_message([&] { (void)cairn::cli::read_density_mst_parameters(missing.string()); }) ==
         "cairn: params file = \"" + missing.string() + "\": cannot be opened");
   const auto broken = temporary("broken.json");
   {
     std::ofstream out(broken);
     out << "{\"C1\": 1,";
   }
-  const std::string parse = message_of([&] { (void)cairn::cli::read_density_mst_parameters(broken.string()); });
+  const std::string parse =
+      invalid_input_message([&] { (void)cairn::cli::read_density_mst_parameters(broken.string()); });
   std::filesystem::remove(broken);
   CHECK(parse.rfind(broken.string() + ": JSON = ", 0) == 0);
   CHECK(parse.find("is not valid JSON") != std::string::npos);

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "support/catch.hpp"
+#include "support/messages.hpp"
 
 TEST_CASE("contingency_table: three true classes against two predicted", "[roc][contingency]") {
   const std::vector<int> truth{2, 0, 1, 1, 2, 0, 2};
@@ -57,14 +58,7 @@ TEST_CASE("normalized_entropy: uniform, concentrated, hand-computed", "[roc][ent
 }
 
 TEST_CASE("normalized_entropy: bad input is rejected with the argument named", "[roc][entropy][bad-input]") {
-  auto message = [](auto&& f) {
-    try {
-      f();
-    } catch (const cairn::invalid_input& e) {
-      return std::string(e.what());
-    }
-    return std::string("no exception");
-  };
+  const auto message = [](auto&& f) { return cairn::testing::invalid_input_message(f); };
   CHECK(message([] {
           (void)cairn::normalized_entropy(std::vector<int>{1, -2});
         }) == "cairn::normalized_entropy: counts[1] = -2: must be finite and >= 0");

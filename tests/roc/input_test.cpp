@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "support/catch.hpp"
+#include "support/messages.hpp"
 
 TEMPLATE_TEST_CASE("score_key preserves order and equality; key_score inverts it", "[roc][keys]", float, double) {
   using T = TestType;
@@ -127,15 +128,7 @@ TEMPLATE_TEST_CASE("ranking: buckets and groups for narrow, wide and tied score 
 
 namespace {
 
-template <class F>
-std::string message_of(F&& f) {
-  try {
-    f();
-  } catch (const cairn::invalid_input& e) {
-    return e.what();
-  }
-  return "no exception";
-}
+using cairn::testing::invalid_input_message;
 
 const std::vector<double> scores{0.1, 0.4, 0.35, 0.8};
 const std::vector<int> labels{0, 0, 1, 1};
@@ -144,24 +137,24 @@ const std::vector<int> labels{0, 0, 1, 1};
 
 TEST_CASE("bad input: one class only", "[roc][bad-input]") {
   const std::vector<int> negatives{0, 0, 0, 0};
-  CHECK(message_of([&] { (void)cairn::auc(scores, negatives); }) ==
+  CHECK(invalid_input_message([&] { (void)cairn::auc(scores, negatives); }) ==
         "cairn::auc: labels: no positive samples (0 positive, 4 negative samples): ROC analysis needs both classes");
-  CHECK(message_of([&] {
+  CHECK(invalid_input_message([&] {
           (void)cairn::roc_curve(scores, std::vector<int>{1, 1, 1, 1});
         }) ==
         "cairn::roc_curve: labels: no negative samples (4 positive, 0 negative samples): ROC analysis needs both "
         "classes");
   // Zero weights remove the only positive.
-  CHECK(message_of([&] {
+  CHECK(invalid_input_message([&] {
           (void)cairn::auc(scores, std::vector<int>{0, 0, 0, 1}, std::vector<double>{1, 1, 1, 0});
         }) ==
         "cairn::auc: labels: no positive samples (0 positive, 3 negative samples): ROC analysis needs both classes");
-  CHECK(message_of([&] {
+  CHECK(invalid_input_message([&] {
           (void)cairn::delong(scores, std::vector<int>{0, 0, 0, 1});
         }) ==
         "cairn::delong: labels: DeLong's variance needs at least 2 positive and 2 negative samples (got 1 positive, 3 "
         "negative)");
-  CHECK(message_of([&] {
+  CHECK(invalid_input_message([&] {
           (void)cairn::delong_test(scores, scores, std::vector<int>{1, 1, 1, 1});
         }).find("cairn::delong_test: labels: no negative samples") == 0);
   CHECK_THROWS_AS(cairn::best_threshold(scores, negatives), cairn::invalid_input);
@@ -173,75 +166,76 @@ TEST_CASE("bad input: one class only", "[roc][bad-input]") {
 
 TEST_CASE("bad input: NaN and infinite scores", "[roc][bad-input]") {
   const std::vector<double> with_nan{0.1, NAN, 0.35, 0.8};
-  CHECK(message_of([&] { (void)cairn::auc(with_nan, labels); }) == "cairn::auc: scores[1] = nan: must be finite");
+  CHECK(invalid_input_message([&] { (void)cairn::auc(with_nan, labels); }) ==
+        "cairn::auc: scores[1] = nan: must be finite");
   const std::vector<float> with_inf{0.1f, 0.4f, 0.35f, std::numeric_limits<float>::infinity()};
-  CHECK(message_of([&] { (void)cairn::roc_curve(with_inf, labels); }) ==
+  CHECK(invalid_input_message([&] { (void)cairn::roc_curve(with_inf, labels); }) ==
         "cairn::roc_curve: scores[3] = inf: must be finite");
-  CHECK(message_of([&] { (void)cairn::delong_test(scores, with_nan, labels); }) ==
+  CHECK(invalid_input_message([&] { (void)cairn::delong_test(scores, with_nan, labels); }) ==
         "cairn::delong_test: scores2[1] = nan: must be finite");
-  CHECK(message_of([&] { (void)cairn::confusion_at(with_nan, labels, 0.5); }) ==
+  CHECK(invalid_input_message([&] { (void)cairn::confusion_at(with_nan, labels, 0.5); }) ==
         "cairn::confusion_at: scores[1] = nan: must be finite");
-  CHECK(message_of([&] { (void)cairn::confusion_at(scores, labels, NAN); }) ==
+  CHECK(invalid_input_message([&] { (void)cairn::confusion_at(scores, labels, NAN); }) ==
         "cairn::confusion_at: beta = nan: must not be NaN");
   // A NaN score with zero weight is still rejected.
-  CHECK(message_of([&] {
+  CHECK(invalid_input_message([&] {
           (void)cairn::auc(with_nan, labels, std::vector<double>{1, 0, 1, 1});
         }) == "cairn::auc: scores[1] = nan: must be finite");
 }
 
 TEST_CASE("bad input: weights", "[roc][bad-input]") {
-  CHECK(message_of([&] {
+  CHECK(invalid_input_message([&] {
           (void)cairn::auc(scores, labels, std::vector<double>{1, -0.5, 1, 1});
         }) == "cairn::auc: weights[1] = -0.5: must be >= 0");
-  CHECK(message_of([&] {
+  CHECK(invalid_input_message([&] {
           (void)cairn::average_precision(scores, labels, std::vector<double>{1, 1, NAN, 1});
         }) == "cairn::average_precision: weights[2] = nan: must be finite");
-  CHECK(message_of([&] {
+  CHECK(invalid_input_message([&] {
           (void)cairn::roc_curve(scores, labels, std::vector<double>{1, 1});
         }) == "cairn::roc_curve: weights.size() = 2: must equal scores.size() = 4");
 }
 
 TEST_CASE("bad input: sizes and empty input", "[roc][bad-input]") {
-  CHECK(message_of([&] {
+  CHECK(invalid_input_message([&] {
           (void)cairn::auc(scores, std::vector<int>{0, 1});
         }) == "cairn::auc: labels.size() = 2: must equal scores.size() = 4");
-  CHECK(message_of([&] { (void)cairn::auc(std::vector<double>{}, std::vector<int>{}); }) ==
+  CHECK(invalid_input_message([&] { (void)cairn::auc(std::vector<double>{}, std::vector<int>{}); }) ==
         "cairn::auc: scores: must not be empty");
-  CHECK(message_of([&] {
+  CHECK(invalid_input_message([&] {
           (void)cairn::delong_test(scores, std::vector<double>{1, 2}, labels);
         }) == "cairn::delong_test: scores2.size() = 2: must equal scores1.size() = 4");
-  CHECK(message_of([&] { (void)cairn::zone_report(scores, labels, std::vector<int>{1}); }) ==
+  CHECK(invalid_input_message([&] { (void)cairn::zone_report(scores, labels, std::vector<int>{1}); }) ==
         "cairn::zone_report: zones.size() = 1: must equal scores.size() = 4");
 }
 
 TEST_CASE("bad input: labels", "[roc][bad-input]") {
-  CHECK(message_of([&] {
+  CHECK(invalid_input_message([&] {
           (void)cairn::auc(scores, std::vector<int>{0, 2, 1, 1});
         }) ==
         "cairn::auc: labels[1] = 2: must be 0 or 1 (or -1/+1); for other label values use "
         "cairn::binary_labels(labels, positive)");
-  CHECK(message_of([&] {
+  CHECK(invalid_input_message([&] {
           (void)cairn::auc(scores, std::vector<double>{0, 1, NAN, 1});
         }).find("cairn::auc: labels[2] = nan") == 0);
   const std::vector<double> float_classes{0.5, 2.5, NAN, 2.5};
-  CHECK(message_of([&] { (void)cairn::auc(scores, cairn::binary_labels(float_classes, 2.5)); }) ==
+  CHECK(invalid_input_message([&] { (void)cairn::auc(scores, cairn::binary_labels(float_classes, 2.5)); }) ==
         "cairn::auc: labels[2] = nan: must not be NaN");
   // With binary_labels, any other value is simply negative.
   CHECK(cairn::auc(scores, cairn::binary_labels(std::vector<int>{0, 2, 1, 1}, 1)) == 0.75);
 }
 
 TEST_CASE("bad input: options", "[roc][bad-input]") {
-  CHECK(message_of([&] { (void)cairn::partial_auc(scores, labels, {.max_fall_out = 0.0}); }) ==
+  CHECK(invalid_input_message([&] { (void)cairn::partial_auc(scores, labels, {.max_fall_out = 0.0}); }) ==
         "cairn::partial_auc: options.max_fall_out = 0: must be in (0, 1]");
-  CHECK(message_of([&] { (void)cairn::partial_auc(scores, labels, {.max_fall_out = 1.5}); }) ==
+  CHECK(invalid_input_message([&] { (void)cairn::partial_auc(scores, labels, {.max_fall_out = 1.5}); }) ==
         "cairn::partial_auc: options.max_fall_out = 1.5: must be in (0, 1]");
-  CHECK(message_of([&] { (void)cairn::delong_ci(scores, labels, 1.0); }) ==
+  CHECK(invalid_input_message([&] { (void)cairn::delong_ci(scores, labels, 1.0); }) ==
         "cairn::delong_ci: level = 1: must be in (0, 1)");
-  CHECK(message_of([&] { (void)cairn::best_threshold(scores, labels, {.delta = -1.0}); }) ==
+  CHECK(invalid_input_message([&] { (void)cairn::best_threshold(scores, labels, {.delta = -1.0}); }) ==
         "cairn::best_threshold: options.delta = -1: must be finite and >= 0");
-  CHECK(message_of([&] { (void)cairn::bootstrap_auc_ci(scores, labels, {.replicates = 1}); }) ==
+  CHECK(invalid_input_message([&] { (void)cairn::bootstrap_auc_ci(scores, labels, {.replicates = 1}); }) ==
         "cairn::bootstrap_auc_ci: options.replicates = 1: must be >= 2");
-  CHECK(message_of([&] { (void)cairn::bootstrap_auc_ci(scores, labels, {.level = 0.0}); }) ==
+  CHECK(invalid_input_message([&] { (void)cairn::bootstrap_auc_ci(scores, labels, {.level = 0.0}); }) ==
         "cairn::bootstrap_auc_ci: options.level = 0: must be in (0, 1)");
 }
 

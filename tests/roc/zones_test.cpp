@@ -8,6 +8,7 @@
 
 #include "roc_test_support.hpp"
 #include "support/catch.hpp"
+#include "support/messages.hpp"
 
 namespace {
 
@@ -136,12 +137,7 @@ TEST_CASE("zone_report: a rule for an absent zone gives an empty row; one-class 
 TEST_CASE("zone_report: bad rules and sizes are rejected with the argument named", "[roc][zones][bad-input]") {
   const Scene s;
   auto message = [&](const cairn::ZoneOptions& options, const std::vector<int>& zones) {
-    try {
-      (void)cairn::zone_report(s.scores, s.labels, zones, options);
-    } catch (const cairn::invalid_input& e) {
-      return std::string(e.what());
-    }
-    return std::string("no exception");
+    return cairn::testing::invalid_input_message([&] { (void)cairn::zone_report(s.scores, s.labels, zones, options); });
   };
   cairn::ZoneOptions twice = scene_options();
   twice.rules.push_back({.zone = 1});
