@@ -93,41 +93,33 @@ class TreePruner {
         }
       }
     }
-    // Children lists (CSR), each in density order.
-    std::vector<std::uint32_t> first(n + 1, 0), child(n > 0 ? n - 1 : 0);
-    for (std::size_t r = 1; r < n; ++r) ++first[tree.parent[tree.order[r]] + 1];
-    for (std::size_t i = 0; i < n; ++i) first[i + 1] += first[i];
-    {
-      std::vector<std::uint32_t> fill(first.begin(), first.end() - 1);
-      for (std::size_t r = 1; r < n; ++r) {
-        const std::size_t i = tree.order[r];
-        child[fill[tree.parent[i]]++] = static_cast<std::uint32_t>(i);
-      }
+    // The depth-first preorder with children visited in density order, without children lists: subtree sizes
+    // children first (reverse density order), then positions parents first — a node's children, in density
+    // order, take consecutive stretches right after it, each as long as the child's subtree.
+    std::vector<std::uint32_t> subtree(n, 1), position(n), next(n);
+    for (std::size_t r = n; r-- > 1;) {
+      const std::size_t i = tree.order[r];
+      subtree[tree.parent[i]] += subtree[i];
     }
-    // Depth-first preorder with an explicit stack (children pushed in reverse, so visited in density order).
+    position[root] = 0;
+    next[root] = 1;
+    for (std::size_t r = 1; r < n; ++r) {
+      const std::size_t i = tree.order[r];
+      const std::size_t p = tree.parent[i];
+      position[i] = next[p];
+      next[p] += subtree[i];
+      next[i] = position[i] + 1;
+    }
     node_.resize(n);
     parent_.resize(n);
     length_.resize(n);
     node_rank_.resize(n);
-    std::vector<std::uint32_t> position(n), stack;
-    stack.reserve(64);
-    stack.push_back(static_cast<std::uint32_t>(root));
-    std::uint32_t q = 0;
-    while (!stack.empty()) {
-      const std::uint32_t v = stack.back();
-      stack.pop_back();
-      position[v] = q;
-      node_[q] = v;
-      node_rank_[q] = rank_[v];
-      if (q == 0) {
-        parent_[q] = 0;
-        length_[q] = 0.0;
-      } else {
-        parent_[q] = position[tree.parent[v]];
-        length_[q] = tree.edge_length[v];
-      }
-      ++q;
-      for (std::uint32_t c = first[v + 1]; c-- > first[v];) stack.push_back(child[c]);
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::uint32_t q = position[i];
+      node_[q] = static_cast<std::uint32_t>(i);
+      node_rank_[q] = rank_[i];
+      parent_[q] = i == root ? 0 : position[tree.parent[i]];
+      length_[q] = i == root ? 0.0 : tree.edge_length[i];
     }
   }
 
