@@ -110,7 +110,9 @@ class PackedEuclidean {
 
   /// The parent pass's update — update_nearest for each of the `rows` rows against the panel — without a trip
   /// through memory: best / best_index hold the rows' 16 lane-wise bests, row r at [r·16]. With Partial, row r
-  /// takes only its first valid[r] columns (0 … 16).
+  /// takes only its first valid[r] columns (0 … 16). The rule is update_nearest's, written out again on purpose:
+  /// one helper shared by both measured 1–2 % slower end to end on the scene (scripts/ab/run.sh, 10–25 of 200
+  /// paired trials faster); keep the two in step.
   static constexpr bool fused_nearest = V::width > 1;
   template <bool Partial, class Index>
   void nearest(std::size_t row0, std::size_t panel, const Index* candidate, T* best, Index* best_index,
