@@ -78,20 +78,10 @@ cairn::DensityTree naive_tree(const RowMatrix& x) {
 
 const cairn::DensityMstParameters defaults{};  // two passes
 
-void BM_scene_end_to_end_double(benchmark::State& state) {
-  const RowMatrix& x = scene();
-  std::size_t clusters = 0;
-  for (auto _ : state) {
-    const cairn::DensityTree tree(x, cairn::Euclidean{}, cairn::InverseSum{}, {.threads = {1}});
-    const auto c = cairn::prune(tree, defaults);
-    clusters = c.cluster_count;
-    benchmark::DoNotOptimize(c.labels.data());
-  }
-  state.counters["clusters"] = static_cast<double>(clusters);
-}
-
-void BM_scene_end_to_end_float(benchmark::State& state) {
-  const Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> x = scene().cast<float>();
+/// The scene's tree and two pruning passes, with the coordinates in T (the scene is stored as double).
+template <class T>
+void BM_scene_end_to_end(benchmark::State& state) {
+  const Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> x = scene().cast<T>();
   std::size_t clusters = 0;
   for (auto _ : state) {
     const cairn::DensityTree tree(x, cairn::Euclidean{}, cairn::InverseSum{}, {.threads = {1}});
@@ -206,8 +196,8 @@ void BM_prune_checked(benchmark::State& state) {
       static_cast<double>(n) * 1e-9, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 
-BENCHMARK(BM_scene_end_to_end_float)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_scene_end_to_end_double)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_scene_end_to_end<float>)->Name("BM_scene_end_to_end_float")->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_scene_end_to_end<double>)->Name("BM_scene_end_to_end_double")->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_scene_clusterer_fit)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_scene_naive_reference)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_scene_prune_only)->Unit(benchmark::kMicrosecond);
