@@ -300,6 +300,21 @@ void naive_grid(benchmark::internal::Benchmark* b) {
   b->Args({16384, 16});
 }
 
+/// Wall time in milliseconds, at least 0.2 s per benchmark.
+void timed_ms(benchmark::internal::Benchmark* b) { b->UseRealTime()->Unit(benchmark::kMillisecond)->MinTime(0.2); }
+
+/// The generic path at n = 4096 for every d of the grid.
+void generic_grid(benchmark::internal::Benchmark* b) {
+  for (const std::int64_t d : {2, 14, 42, 128}) b->Args({4096, d});
+}
+
+/// One 128 x 128 tile for every d of the grid, wall time in microseconds.
+void tile_dimensions(benchmark::internal::Benchmark* b) {
+  b->ArgName("d");
+  for (const std::int64_t d : {2, 14, 42, 128}) b->Arg(d);
+  b->UseRealTime()->Unit(benchmark::kMicrosecond);
+}
+
 }  // namespace
 
 BENCHMARK(BM_machine)->Name("density_tree/machine_limits")->Iterations(1);
@@ -307,76 +322,27 @@ BENCHMARK(BM_fast<float>)
     ->Name("density_tree/fast/float")
     ->ArgNames({"n", "d", "threads"})
     ->Apply(fast_grid)
-    ->UseRealTime()
-    ->Unit(benchmark::kMillisecond)
-    ->MinTime(0.2);
+    ->Apply(timed_ms);
 BENCHMARK(BM_fast<double>)
     ->Name("density_tree/fast/double")
     ->ArgNames({"n", "d", "threads"})
     ->Apply(fast_grid)
-    ->UseRealTime()
-    ->Unit(benchmark::kMillisecond)
-    ->MinTime(0.2);
-BENCHMARK(BM_naive<float>)
-    ->Name("density_tree/naive/float")
-    ->ArgNames({"n", "d"})
-    ->Apply(naive_grid)
-    ->UseRealTime()
-    ->Unit(benchmark::kMillisecond)
-    ->MinTime(0.2);
+    ->Apply(timed_ms);
+BENCHMARK(BM_naive<float>)->Name("density_tree/naive/float")->ArgNames({"n", "d"})->Apply(naive_grid)->Apply(timed_ms);
 BENCHMARK(BM_naive<double>)
     ->Name("density_tree/naive/double")
     ->ArgNames({"n", "d"})
     ->Apply(naive_grid)
-    ->UseRealTime()
-    ->Unit(benchmark::kMillisecond)
-    ->MinTime(0.2);
+    ->Apply(timed_ms);
 BENCHMARK(BM_generic<float>)
     ->Name("density_tree/generic/float")
     ->ArgNames({"n", "d"})
-    ->Args({4096, 2})
-    ->Args({4096, 14})
-    ->Args({4096, 42})
-    ->Args({4096, 128})
-    ->UseRealTime()
-    ->Unit(benchmark::kMillisecond)
-    ->MinTime(0.2);
-BENCHMARK(BM_tile_direct<float>)
-    ->Name("density_tree/tile/direct/float")
-    ->ArgName("d")
-    ->Arg(2)
-    ->Arg(14)
-    ->Arg(42)
-    ->Arg(128)
-    ->UseRealTime()
-    ->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_tile_gemm<float>)
-    ->Name("density_tree/tile/gemm/float")
-    ->ArgName("d")
-    ->Arg(2)
-    ->Arg(14)
-    ->Arg(42)
-    ->Arg(128)
-    ->UseRealTime()
-    ->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_tile_direct<double>)
-    ->Name("density_tree/tile/direct/double")
-    ->ArgName("d")
-    ->Arg(2)
-    ->Arg(14)
-    ->Arg(42)
-    ->Arg(128)
-    ->UseRealTime()
-    ->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_tile_gemm<double>)
-    ->Name("density_tree/tile/gemm/double")
-    ->ArgName("d")
-    ->Arg(2)
-    ->Arg(14)
-    ->Arg(42)
-    ->Arg(128)
-    ->UseRealTime()
-    ->Unit(benchmark::kMicrosecond);
+    ->Apply(generic_grid)
+    ->Apply(timed_ms);
+BENCHMARK(BM_tile_direct<float>)->Name("density_tree/tile/direct/float")->Apply(tile_dimensions);
+BENCHMARK(BM_tile_gemm<float>)->Name("density_tree/tile/gemm/float")->Apply(tile_dimensions);
+BENCHMARK(BM_tile_direct<double>)->Name("density_tree/tile/direct/double")->Apply(tile_dimensions);
+BENCHMARK(BM_tile_gemm<double>)->Name("density_tree/tile/gemm/double")->Apply(tile_dimensions);
 BENCHMARK(BM_large)
     ->Name("density_tree/large")
     ->ArgNames({"n", "d"})
