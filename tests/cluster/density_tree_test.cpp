@@ -84,8 +84,8 @@ struct Oracle {
   std::vector<double> edge_length;
 };
 
-/// The documented summation order, written as plainly as possible: with blocks of 128 and i in block I,
-/// ρ_i = finish(L_i + R_i), L_i = Σ_{J<I} P(i,J) and R_i = Σ_{J≥I} P(i,J), each summed in ascending J (L from 0),
+/// The documented summation order, written as plainly as possible: with blocks of 128,
+/// ρ_i = finish(Σ_J P(i,J)), summed in ascending J from 0,
 /// P(i,J) = halving fold of 16 lanes, lane l = Σ_{j∈J, j≡l mod 16, j≠i} contribution(D_ij) in ascending j.
 /// Then the order (ρ descending, index ascending) and, for each point, the lexicographic minimum of (D_ij, j)
 /// over every j before it in the order.
@@ -96,7 +96,7 @@ Oracle oracle_tree(std::size_t n, const std::vector<double>& D, const Policy& po
   Oracle t;
   t.density.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
-    double left = 0.0, right = 0.0;
+    double sum = 0.0;
     for (std::size_t J = 0; J * 128 < n; ++J) {
       double lane[16] = {};
       for (std::size_t j = J * 128; j < std::min(n, J * 128 + 128); ++j) {
@@ -104,15 +104,9 @@ Oracle oracle_tree(std::size_t n, const std::vector<double>& D, const Policy& po
       }
       for (std::size_t w = 8; w > 0; w /= 2)
         for (std::size_t l = 0; l < w; ++l) lane[l] += lane[l + w];
-      if (J < i / 128) {
-        left += lane[0];
-      } else if (J == i / 128) {
-        right = lane[0];
-      } else {
-        right += lane[0];
-      }
+      sum += lane[0];
     }
-    t.density[i] = static_cast<double>(policy.finish(left + right));
+    t.density[i] = static_cast<double>(policy.finish(sum));
   }
   t.order.resize(n);
   std::iota(t.order.begin(), t.order.end(), std::size_t{0});
@@ -608,24 +602,28 @@ TEST_CASE("DensityTree: degenerate inputs", "[density_tree][edge]") {
     }
   }
   SECTION("duplicates: equal densities, the copy hangs off the original at distance 0") {
-    const Coords x = make_coords(41, 150, 3, Values::real, 0.3);
+    // 700 points = 6 blocks of 128, so copies sit in other blocks than their originals (with 3 blocks or more,
+    // an order that split each sum at the point's own block broke this for sum_inverse).
+    const Coords x = make_coords(41, 700, 3, Values::real, 0.3);
     const auto points = to_matrix<float>(x);
     for (const bool inverse_sum : {true, false}) {
       const cairn::DensityTree tree = inverse_sum ? cairn::DensityTree(points)
                                                   : cairn::DensityTree(points, cairn::Euclidean{}, cairn::SumInverse{});
-      std::size_t copies = 0;
+      std::size_t copies = 0, in_other_blocks = 0;
       for (std::size_t i = 0; i < x.size(); ++i) {
         std::size_t first = i;
         for (std::size_t j = 0; j < i; ++j)
           if (x[j] == x[i]) first = std::min(first, j);
         if (first == i) continue;
         ++copies;
+        if (first / 128 != i / 128) ++in_other_blocks;
         REQUIRE(tree.density[i] == tree.density[first]);
         REQUIRE(tree.denser(first, i));
         REQUIRE(tree.parent[i] == first);
         REQUIRE(tree.edge_length[i] == 0.0);
       }
       CHECK(copies > 20);
+      CHECK(in_other_blocks > 20);
     }
   }
   SECTION("sum_inverse: coincident points contribute nothing") {

@@ -256,32 +256,33 @@ inline void add_contributions_masked(const Value* __restrict distance, std::size
   }
 }
 
-/// sum[i] = Σ_{j≠i} policy.contribution(δ(i, j)) in the canonical order. With blocks of 128 points, i in block I:
-///   sum[i] = L_i + R_i,
-///   L_i = (…((0 + P(i,0)) + P(i,1)) … + P(i,I−1))            (blocks before i's own, ascending),
-///   R_i = (…(P(i,I) + P(i,I+1)) … + P(i,last))               (i's own block and those after, ascending),
+/// sum[i] = Σ_{j≠i} policy.contribution(δ(i, j)) in the canonical order. With blocks of 128 points:
+///   sum[i] = (…((0 + P(i,0)) + P(i,1)) … + P(i,last))     (every block, ascending),
 ///   P(i,J) = lane_tree(lane), lane[l] = sequential double sum, over j ∈ J with j ≡ l (mod 16), j ≠ i, in
 ///            ascending j, of contribution(double(δ(min(i,j), max(i,j)))).
-/// Each unordered pair is evaluated once. Work unit I is the tile row (I, J ≥ I): it computes R for the rows of
-/// block I and P(j, I) for every later column j, into a buffer. Units are claimed in ascending order and retired
-/// strictly in that order (adding the buffered P(j, I) to L_j, then R to the rows of I), so the sums do not depend
-/// on the scheduling. No barrier: a unit waits only when it runs `window` units ahead of the oldest unfinished one.
-/// O(n²) evaluations; memory O(n) + window·n doubles + per-thread scratch (~35 KB of stack).
+/// The order does not depend on i's own block, so exact duplicates (whose lanes hold the same terms) get bit-equal
+/// sums wherever they are. Each unordered pair is evaluated once. Work unit I is the tile row (I, J ≥ I): it
+/// computes P(i, J) for the rows of block I and P(j, I) for every later column j, into buffers. Units are claimed
+/// in ascending order and retired strictly in that order (adding the buffered P(j, I) to the later rows' sums,
+/// then P(i, I), P(i, I+1), … to the rows of I), so the sums do not depend on the scheduling. No barrier: a unit
+/// waits only when it runs `window` units ahead of the oldest unfinished one.
+/// O(n²) evaluations; memory O(n) + 2·window·n doubles + per-thread scratch (~35 KB of stack).
 template <class Source, class Policy>
 std::vector<double> canonical_density_sums(const Source& source, std::size_t n, const Policy& policy, int threads) {
   constexpr std::size_t L = density_lanes;
   constexpr std::size_t B = density_block;
   constexpr std::size_t R = Source::rows;
   using value_type = typename Source::value_type;
-  std::vector<double> sum(n, 0.0);    // L_i, then L_i + R_i once i's unit retires
-  std::vector<double> right(n, 0.0);  // R_i
+  std::vector<double> sum(n, 0.0);  // P(i, 0) + … + P(i, J) once units 0 … J have retired
   const std::size_t units = block_count(n, B);
   // Units in flight at most: enough that a thread delayed on one unit does not stall the others at once.
   const std::size_t window = std::min<std::size_t>(units, threads <= 1 ? 1 : 2 * static_cast<std::size_t>(threads) + 1);
   std::vector<std::vector<double>> later(window);  // unit I's P(j, I) for j ≥ (I + 1)·B, at [j − (I + 1)·B]
+  std::vector<std::vector<double>> own(window);    // unit I's P(i, J) for its rows i, at [(J − I)·B + i − I·B]
 
-  // Tile (I, J ≥ I): adds P(i, J) to right[i] for the rows of I; for J > I writes P(j, I) to columns[j − j_begin].
-  auto tile = [&](std::size_t I, std::size_t J, double* columns_out) {
+  // Tile (I, J ≥ I): writes P(i, J) to rows_out[i − i_begin] for the rows of I; for J > I, P(j, I) to
+  // columns_out[j − j_begin].
+  auto tile = [&](std::size_t I, std::size_t J, double* rows_out, double* columns_out) {
     const bool diagonal = I == J;
     const std::size_t i_begin = I * B;
     const std::size_t j_begin = J * B;
@@ -325,14 +326,8 @@ std::vector<double> canonical_density_sums(const Source& source, std::size_t n, 
           }
         }
       }
-      // P(i, J) = lane_tree of each row: transposed, so that the 16 rows fold together (the same additions).
-      alignas(64) double folded[L * L];
-      for (std::size_t r = 0; r < L; ++r)
-        for (std::size_t l = 0; l < L; ++l) folded[l * L + r] = row_lanes[r * L + l];
-      lane_tree_columns(folded);
-      for (std::size_t r = 0; r < L && row0 + r < n; ++r) {
-        right[row0 + r] = diagonal ? folded[r] : right[row0 + r] + folded[r];
-      }
+      // P(i, J) = lane_tree of each row.
+      for (std::size_t r = 0; r < L && row0 + r < n; ++r) rows_out[g * L + r] = lane_tree(row_lanes + r * L);
     }
     if (!diagonal) {
       for (std::size_t p = 0; p < panels; ++p) {
@@ -353,7 +348,11 @@ std::vector<double> canonical_density_sums(const Source& source, std::size_t n, 
     const std::size_t first_later = (U + 1) * B;
     const double* buffer = later[U % window].data();
     for (std::size_t j = first_later; j < n; ++j) sum[j] += buffer[j - first_later];
-    for (std::size_t i = U * B; i < std::min(n, first_later); ++i) sum[i] += right[i];
+    const double* mine = own[U % window].data();
+    const std::size_t rows = std::min(n, first_later) - U * B;
+    for (std::size_t J = U; J < units; ++J, mine += B) {
+      for (std::size_t r = 0; r < rows; ++r) sum[U * B + r] += mine[r];
+    }
   };
 
   parallel_for(
@@ -368,7 +367,11 @@ std::vector<double> canonical_density_sums(const Source& source, std::size_t n, 
         try {
           std::vector<double>& buffer = later[I % window];
           buffer.resize(n - std::min(n, (I + 1) * B));
-          for (std::size_t J = I; J < units; ++J) tile(I, J, J > I ? buffer.data() + (J - I - 1) * B : nullptr);
+          std::vector<double>& rows = own[I % window];
+          rows.resize((units - I) * B);
+          for (std::size_t J = I; J < units; ++J) {
+            tile(I, J, rows.data() + (J - I) * B, J > I ? buffer.data() + (J - I - 1) * B : nullptr);
+          }
         } catch (...) {
           {
             std::lock_guard lock(mutex);
@@ -456,8 +459,8 @@ void nearest_denser_rows(std::size_t rows, const RankOf& rank_of, const Block& b
         alignas(64) lane_index best_index[B * L];
         alignas(64) Value distance[L * L];
         alignas(64) lane_index column_index[L];
-        std::fill_n(best, B * L, infinity);
-        std::fill_n(best_index, B * L, none);
+        std::fill_n(best, groups * L * L, infinity);  // the rows of the block's groups
+        std::fill_n(best_index, groups * L * L, none);
         const std::size_t panels = block_count(rank_of(slot_end - 1), L);  // columns of rank < the highest row rank
         for (std::size_t p = 0; p < panels; ++p) {
           const std::size_t column0 = p * L;
