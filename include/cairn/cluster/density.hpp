@@ -20,8 +20,12 @@ concept DensityPolicy = std::copy_constructible<D> && requires(const D& d, doubl
 struct InverseSum {
   static constexpr const char* name = "inverse_sum";
   static constexpr double contribution(double distance) noexcept { return distance; }
-  static constexpr double finish(double sum) noexcept {
-    return sum > 0.0 ? 1.0 / sum : std::numeric_limits<double>::infinity();
+  // Written like SumInverse::contribution (a quiet comparison, a division by a safe value), so that the loop
+  // turning sums into densities vectorises.
+  static double finish(double sum) noexcept {
+    const bool positive = std::isgreater(sum, 0.0);
+    const double inverse = 1.0 / (positive ? sum : 1.0);
+    return positive ? inverse : std::numeric_limits<double>::infinity();
   }
 };
 

@@ -63,7 +63,7 @@ struct DensityTree {
   /// - policy: InverseSum (the paper's eq. 1.1), SumInverse, GaussianKernel or any DensityPolicy.
   /// - options.threads: threads for the two O(n²) passes (0 = all); the result is bit-identical for any count.
   /// Time O(d·n²): n(n−1)/2 distances for the densities, n(n−1)/2 for the parents. Memory O(n) beyond the input:
-  /// 2n doubles, at most (2t + 1)·n doubles of tile-row buffers for t threads, n·d scalars on the fast path, and
+  /// n doubles, at most 2(2t + 1)·n doubles of tile-row buffers for t threads, n·d scalars on the fast path, and
   /// ~35 KB of stack per thread. Never an n × n matrix.
   /// Throws cairn::invalid_input for an empty set, inconsistent dimensions, non-finite coordinates, a negative
   /// thread count, or a policy that returns NaN; rethrows what the metric or the policy throws.
@@ -110,13 +110,16 @@ template <class Density>
 void set_densities(DensityTree& tree, const std::vector<double>& sum, const Density& policy) {
   const std::size_t n = sum.size();
   tree.density.resize(n);
+  bool any_nan = false;  // checked after the loop, so that it vectorises
   for (std::size_t i = 0; i < n; ++i) {
     const double rho = static_cast<double>(policy.finish(sum[i]));
-    if (std::isnan(rho)) {
-      throw_invalid("cairn::DensityTree", "policy: density[" + std::to_string(i) + "]", rho,
-                    "the density policy must not produce NaN");
-    }
+    any_nan |= rho != rho;
     tree.density[i] = rho;
+  }
+  if (any_nan) {
+    const auto at = std::find_if(tree.density.begin(), tree.density.end(), [](double v) { return std::isnan(v); });
+    throw_invalid("cairn::DensityTree", "policy: density[" + std::to_string(at - tree.density.begin()) + "]", *at,
+                  "the density policy must not produce NaN");
   }
   sort_by_density(tree);
   tree.parent.assign(n, DensityTree::no_parent);

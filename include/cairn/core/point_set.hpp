@@ -3,9 +3,12 @@
 // a coordinate and, when the storage allows, a data pointer with strides (selected at compile time).
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <concepts>
 #include <cstddef>
 #include <iterator>
+#include <limits>
 #include <ranges>
 #include <string>
 #include <string_view>
@@ -203,6 +206,27 @@ using point_set_scalar_t = point_scalar_t<point_set_point_t<S>>;
 // ---- validation ----------------------------------------------------------------------------------
 
 namespace detail {
+
+/// True when every coordinate of points i0 … i1−1 is finite. Branch-free over the rows, so the loop vectorises
+/// (contiguous storage is read as one flat array); the caller finds the bad coordinate only when this fails.
+template <class View>
+bool coordinates_finite(const View& view, std::size_t i0, std::size_t i1, std::size_t d) noexcept {
+  using T = std::remove_cvref_t<decltype(view.coordinate(0, 0))>;
+  constexpr T largest = std::numeric_limits<T>::max();
+  unsigned bad = 0;  // |v| <= largest is false for ±inf and NaN
+  if constexpr (requires { requires View::strided; }) {
+    if (view.coordinate_stride() == 1 && view.point_stride() == static_cast<std::ptrdiff_t>(d)) {
+      const T* p = view.data() + i0 * d;
+      const std::size_t count = (i1 - i0) * d;
+      for (std::size_t e = 0; e < count; ++e) bad |= !(std::fabs(p[e]) <= largest);
+      return bad == 0;
+    }
+  }
+  for (std::size_t i = i0; i < i1; ++i)
+    for (std::size_t k = 0; k < d; ++k) bad |= !(std::fabs(view.coordinate(i, k)) <= largest);
+  return bad == 0;
+}
+
 /// Checks a point set at an algorithm's entry: at least `min_size` points, the same dimension for every
 /// point (≥ 1), and finite coordinates. Names the first bad point and coordinate.
 template <class View>
@@ -215,21 +239,28 @@ void validate_points(std::string_view function, std::string_view argument, const
   if constexpr (Point<typename View::point_type>) {
     const std::size_t d = view.dimension();
     if (d == 0) throw_invalid(function, std::string(argument) + " dimension", d, "must be at least 1");
-    for (std::size_t i = 0; i < n; ++i) {
-      if constexpr (requires { view.point(i).size; } ||
-                    static_dimension_v<typename View::point_type> == dynamic_dimension) {
+    if constexpr (requires { view.point(0).size; } ||
+                  static_dimension_v<typename View::point_type> == dynamic_dimension) {
+      for (std::size_t i = 0; i < n; ++i) {
         const std::size_t di = cairn::dimension(view.point(i));
         if (di != d) {
           throw_invalid(function, std::string(argument) + "[" + std::to_string(i) + "] dimension", di,
                         "must equal the first point's dimension " + std::to_string(d));
         }
       }
-      if constexpr (std::floating_point<point_scalar_t<typename View::point_type>>) {
-        for (std::size_t k = 0; k < d; ++k) {
-          const auto v = view.coordinate(i, k);
-          if (!std::isfinite(v)) {
-            throw_invalid(function, std::string(argument) + "[" + std::to_string(i) + "][" + std::to_string(k) + "]", v,
-                          "must be finite");
+    }
+    if constexpr (std::floating_point<point_scalar_t<typename View::point_type>>) {
+      constexpr std::size_t chunk = 64;  // rows checked per branch
+      for (std::size_t i0 = 0; i0 < n; i0 += chunk) {
+        const std::size_t i1 = std::min(n, i0 + chunk);
+        if (coordinates_finite(view, i0, i1, d)) continue;
+        for (std::size_t i = i0; i < i1; ++i) {
+          for (std::size_t k = 0; k < d; ++k) {
+            const auto v = view.coordinate(i, k);
+            if (!std::isfinite(v)) {
+              throw_invalid(function, std::string(argument) + "[" + std::to_string(i) + "][" + std::to_string(k) + "]",
+                            v, "must be finite");
+            }
           }
         }
       }
