@@ -96,7 +96,11 @@ class TreePruner {
     // The depth-first preorder with children visited in density order, without children lists: subtree sizes
     // children first (reverse density order), then positions parents first — a node's children, in density
     // order, take consecutive stretches right after it, each as long as the child's subtree.
-    std::vector<std::uint32_t> subtree(n, 1), position(n), next(n);
+    std::vector<std::uint32_t> scratch(3 * n);  // one allocation for the three
+    std::uint32_t* subtree = scratch.data();
+    std::uint32_t* position = subtree + n;
+    std::uint32_t* next = position + n;
+    std::fill_n(subtree, n, 1u);
     for (std::size_t r = n; r-- > 1;) {
       const std::size_t i = tree.order[r];
       subtree[tree.parent[i]] += subtree[i];
@@ -110,13 +114,17 @@ class TreePruner {
       next[p] += subtree[i];
       next[i] = position[i] + 1;
     }
+    runs_.reserve(n + 1);  // run() appends to these: no reallocations while it does
+    scratch_.reserve(n);
     node_.resize(n);
     parent_.resize(n);
     length_.resize(n);
     node_rank_.resize(n);
+    subtree_.resize(n);
     for (std::size_t i = 0; i < n; ++i) {
       const std::uint32_t q = position[i];
       node_[q] = static_cast<std::uint32_t>(i);
+      subtree_[q] = subtree[i];
       node_rank_[q] = rank_[i];
       parent_[q] = i == root ? 0 : position[tree.parent[i]];
       length_[q] = i == root ? 0.0 : tree.edge_length[i];
@@ -144,14 +152,21 @@ class TreePruner {
     for (; pass <= passes; ++pass) {
       const PassRule& rule = pass == 1 ? first : later;
       const double C = rule.soft_length, K = rule.soft_size, L = rule.hard_length;
-      const std::uint32_t m = label_components(cut, component);
+      std::uint32_t m = 1;
+      if (pass == 1) {  // no cuts yet: one component, whose subtree sizes prepare() has computed
+        std::fill(component, component + n, 0u);
+        runs_.assign({0u, static_cast<std::uint32_t>(n)});
+        std::copy(subtree_.begin(), subtree_.end(), size);
+      } else {
+        m = label_components(cut, component);
+        // Subtree sizes inside the components, children first.
+        std::fill(size, size + n, 1u);
+        for (std::size_t q = n; q-- > 1;) {
+          if (cut[q] == 0) size[parent[q]] += size[q];
+        }
+      }
       stats_.assign(m, Statistics{});
       Statistics* stats = stats_.data();
-      // Subtree sizes inside the components, children first.
-      std::fill(size, size + n, 1u);
-      for (std::size_t q = n; q-- > 1;) {
-        if (cut[q] == 0) size[parent[q]] += size[q];
-      }
       // Means, then squared deviations (two sweeps: no cancellation), run by run: a run is a stretch of the
       // layout inside one component, and only its first node can be the component's root.
       const std::size_t runs = runs_.size() - 1;
@@ -334,6 +349,7 @@ class TreePruner {
   std::vector<std::uint32_t> node_rank_;  // by position: density rank
   std::vector<std::uint32_t> parent_;     // by position: parent's position
   std::vector<double> length_;            // by position: edge length to the parent
+  std::vector<std::uint32_t> subtree_;    // by position: subtree size in the whole tree
   std::vector<std::int32_t> cut_;
   std::vector<std::uint32_t> component_;
   std::vector<std::uint32_t> work_;
