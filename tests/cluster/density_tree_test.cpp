@@ -12,6 +12,7 @@
 #include <limits>
 #include <numeric>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "support/catch.hpp"
@@ -530,6 +531,138 @@ TEST_CASE("DensityTree: the tolerance check rejects a parent that is not a near-
   for (std::size_t j = 0; j < n; ++j)
     if (broken.denser(j, i) && (nearest == none || D[i * n + j] < D[i * n + nearest])) nearest = j;
   CHECK_FALSE(D[i * n + broken.parent[i]] <= D[i * n + nearest] * (1 + 2 * distance_epsilon<double>(2)));
+}
+
+// ---- the parent pass on its own ------------------------------------------------------------------
+
+/// The parent pass over points in a given order (slot q's candidates: slots 0 … q−1), by the kernel the fast path
+/// uses on this target: parent and edge by original index.
+template <class T>
+std::pair<std::vector<std::size_t>, std::vector<double>> kernel_parents(const Coords& x,
+                                                                        const std::vector<std::size_t>& order,
+                                                                        int threads = 1) {
+  const std::size_t n = x.size();
+  const auto m = to_matrix<T, Eigen::RowMajor>(x);
+  cairn::detail::PackedEuclidean<T, false> packed(n, x[0].size());
+  packed.pack(cairn::points(m), order.data());
+  std::vector<std::size_t> parent(n, none);
+  std::vector<double> edge(n, 0.0);
+  cairn::detail::nearest_denser(packed, n, order.data(), threads, parent, edge);
+  return {parent, edge};
+}
+
+/// The rule written out: argmin over earlier slots of (rounded distance, original index), with the distance
+/// the correctly rounded root in T of the exact squared distance (exact for these integer coordinates).
+template <class T>
+void require_exact_parents(const Coords& x, const std::vector<std::size_t>& order,
+                           const std::pair<std::vector<std::size_t>, std::vector<double>>& got) {
+  const auto rounded = [&](std::size_t i, std::size_t j) {
+    double s = 0;
+    for (std::size_t k = 0; k < x[i].size(); ++k) s += (x[i][k] - x[j][k]) * (x[i][k] - x[j][k]);
+    return static_cast<double>(std::sqrt(static_cast<T>(s)));
+  };
+  for (std::size_t q = 1; q < order.size(); ++q) {
+    const std::size_t i = order[q];
+    std::size_t best = none;
+    double best_distance = infinity;
+    for (std::size_t c = 0; c < q; ++c) {
+      const std::size_t j = order[c];
+      const double dj = rounded(i, j);
+      if (best == none || dj < best_distance || (dj == best_distance && j < best)) {
+        best = j;
+        best_distance = dj;
+      }
+    }
+    INFO("slot " << q << ", point " << i);
+    REQUIRE(got.first[i] == best);
+    REQUIRE(got.second[i] == best_distance);
+  }
+}
+
+TEST_CASE("DensityTree: the parent pass keeps the rule where squared distances round to one distance",
+          "[density_tree][fast]") {
+  // Integer vectors v with |v|² in [16.6e6, 2²⁴): the squares are exact in float, and neighbouring squares often
+  // share their float root. Take the first two different squares with the same root.
+  std::vector<std::array<double, 3>> squares;  // |v|², v
+  for (double a = 2900; a < 4096; ++a) {
+    for (double b = 0; b <= a; ++b) {
+      const double s = a * a + b * b;
+      if (s >= 16.6e6 && s < 16777216.0) squares.push_back({s, a, b});
+    }
+  }
+  std::sort(squares.begin(), squares.end());
+  std::array<double, 2> near{}, far{};
+  bool found = false;
+  for (std::size_t i = 1; i < squares.size() && !found; ++i) {
+    const auto& [s0, a0, b0] = squares[i - 1];
+    const auto& [s1, a1, b1] = squares[i];
+    if (s0 != s1 && std::sqrt(static_cast<float>(s0)) == std::sqrt(static_cast<float>(s1))) {
+      near = {a0, b0};
+      far = {a1, b1};
+      found = true;
+    }
+  }
+  REQUIRE(found);
+  const double s_near = near[0] * near[0] + near[1] * near[1];
+  const double s_far = far[0] * far[0] + far[1] * far[1];
+  REQUIRE(s_near < s_far);
+  REQUIRE(std::sqrt(static_cast<float>(s_near)) == std::sqrt(static_cast<float>(s_far)));
+  // Point 0 at the origin is the last slot; point 1 is `far`, point 2 `near` (the same rounded distance, a larger
+  // index); the fillers lie well beyond (|v| > 4900: their squares round in float, which cannot matter here).
+  Coords x = {{0, 0}, {far[0], far[1]}, {near[0], near[1]}};
+  for (int f = 0; f < 45; ++f) x.push_back({f % 2 == 0 ? 3500.0 + f : -3500.0 - f, 3500.0});
+  const std::size_t n = x.size();  // 48: three panels of 16
+  const auto order_with = [&](std::size_t slot_far, std::size_t slot_near) {
+    std::vector<std::size_t> order(n, none);
+    order[n - 1] = 0;
+    order[slot_far] = 1;
+    order[slot_near] = 2;
+    std::size_t next = 3;
+    for (auto& o : order)
+      if (o == none) o = next++;
+    return order;
+  };
+  const double expected = static_cast<double>(std::sqrt(static_cast<float>(s_near)));
+  const auto check = [&](std::size_t slot_far, std::size_t slot_near) {
+    for (const int threads : {1, 2}) {
+      const auto got = kernel_parents<float>(x, order_with(slot_far, slot_near), threads);
+      CHECK(got.first[0] == 1);  // the lower index at the equal rounded distance, not the smaller square
+      CHECK(got.second[0] == expected);
+    }
+  };
+  SECTION("both in one lane, the smaller square later: the lane keeps it and the row is rescanned") { check(0, 16); }
+  SECTION("both in one lane, the smaller square first") { check(16, 0); }
+  SECTION("in different lanes") { check(0, 1); }
+  SECTION("in different panels and lanes") { check(33, 2); }
+}
+
+TEST_CASE("DensityTree: the parent pass equals the rule on random orders", "[density_tree][fast]") {
+  const auto shuffled = [](std::size_t n, std::uint64_t seed) {
+    std::vector<std::size_t> order(n);
+    std::iota(order.begin(), order.end(), std::size_t{0});
+    cairn::Rng rng(seed);
+    for (std::size_t i = n; i-- > 1;) std::swap(order[i], order[cairn::uniform_index(rng, i + 1)]);
+    return order;
+  };
+  SECTION("large integer coordinates (far nearest points, rounded roots that collide), float and double") {
+    for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+      cairn::Rng rng(seed);
+      Coords x(300, std::vector<double>(2));
+      for (auto& p : x)
+        for (auto& c : p) c = static_cast<double>(cairn::uniform_index(rng, 2897)) - 1448.0;
+      const auto order = shuffled(x.size(), seed + 10);
+      require_exact_parents<float>(x, order, kernel_parents<float>(x, order));
+      require_exact_parents<double>(x, order, kernel_parents<double>(x, order));
+    }
+  }
+  SECTION("wide points: the columns come in several cache-sized chunks, 1 and 2 threads") {
+    const Coords x = make_coords(77, 700, 128, Values::integer, 0.05);  // 44 panels; 32 per chunk in float
+    const auto order = shuffled(x.size(), 5);
+    const auto one = kernel_parents<float>(x, order);
+    require_exact_parents<float>(x, order, one);
+    CHECK(kernel_parents<float>(x, order, 2) == one);
+    require_exact_parents<double>(x, order, kernel_parents<double>(x, order));
+  }
 }
 
 TEST_CASE("DensityTree: bit-identical for any thread count", "[density_tree][threads]") {

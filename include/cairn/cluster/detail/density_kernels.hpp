@@ -15,6 +15,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "cairn/cluster/density.hpp"
 #include "cairn/cluster/detail/density_simd.hpp"
 #include "cairn/core/parallel.hpp"
 
@@ -149,11 +150,18 @@ class PackedEuclidean {
   /// δ for `rows` rows from row0 against the panel's 16 columns, handed to sink(r, v, register of `width` lanes).
   template <class Sink>
   void compute(std::size_t row0, std::size_t panel, Sink&& sink) const noexcept {
+    compute_rows<rows, !Squared>(row0, panel, sink);
+  }
+
+  /// Σ_k (y_k − x_k)² (then its square root when Root) for Rows rows from row0 (inside one 16-aligned group)
+  /// against the panel's 16 columns, handed to sink(r, v, register).
+  template <std::size_t Rows, bool Root, class Sink>
+  void compute_rows(std::size_t row0, std::size_t panel, Sink&& sink) const noexcept {
     const T* x = data_.data() + (row0 / density_lanes) * density_lanes * d_ + row0 % density_lanes;
     const T* y = data_.data() + panel * density_lanes * d_;
-    vector_type acc[rows][vectors];
+    vector_type acc[Rows][vectors];
 #pragma GCC unroll 16
-    for (std::size_t r = 0; r < rows; ++r) {
+    for (std::size_t r = 0; r < Rows; ++r) {
 #pragma GCC unroll 16
       for (std::size_t v = 0; v < vectors; ++v) acc[r][v] = V::zero();
     }
@@ -163,7 +171,7 @@ class PackedEuclidean {
       for (std::size_t v = 0; v < vectors; ++v) yk[v] = V::load(y + k * density_lanes + v * width);
       const T* xk = x + k * density_lanes;
 #pragma GCC unroll 16
-      for (std::size_t r = 0; r < rows; ++r) {
+      for (std::size_t r = 0; r < Rows; ++r) {
         const vector_type xr = V::set1(xk[r]);
 #pragma GCC unroll 16
         for (std::size_t v = 0; v < vectors; ++v) {
@@ -173,9 +181,162 @@ class PackedEuclidean {
       }
     }
 #pragma GCC unroll 16
-    for (std::size_t r = 0; r < rows; ++r) {
+    for (std::size_t r = 0; r < Rows; ++r) {
 #pragma GCC unroll 16
-      for (std::size_t v = 0; v < vectors; ++v) sink(r, v, Squared ? acc[r][v] : V::sqrt(acc[r][v]));
+      for (std::size_t v = 0; v < vectors; ++v) sink(r, v, Root ? V::sqrt(acc[r][v]) : acc[r][v]);
+    }
+  }
+
+ public:
+  // ---- the squared-key parent scan (AVX-512: 32 registers, mask registers) ----
+  //
+  // Each (row, lane) keeps, over the candidates seen, the least squared distance `least`, the least index
+  // among the candidates at exactly that value, and the least squared distance strictly above it (`above`), in
+  // registers across a whole run of panels. No square root per pair: nearest_denser_scan takes one per row
+  // at the end, and rescans the row exactly when `above` has the same rounded root as the least (see there).
+  using lane_index = lane_index_t<T>;
+  static constexpr bool scan_nearest = requires(vector_type a) { V::min_bits(a, a); };
+  /// Rows per scan step: 4 registers per row and vector (sum, least, index, above) must fit with the panel.
+  static constexpr std::size_t scan_rows = vectors == 1 ? 4 : 2;
+
+  /// Scans panels [p_begin, p_end) for the scan_rows rows from slot0 (a multiple of scan_rows; row slot0 + r has
+  /// rank slot0 + r and takes only columns below it; rows from row_end on take none). State of row r, lane l at
+  /// [r·16 + l] of least / least_index / above: loaded, updated, stored back. Only the panel holding slot0 can
+  /// have columns that are not denser than a row.
+  void scan(std::size_t slot0, std::size_t row_end, std::size_t p_begin, std::size_t p_end,
+            const lane_index* column_index, T* least, lane_index* least_index,
+            T* above) const noexcept requires scan_nearest {
+    constexpr std::size_t R = scan_rows;
+    const bool fresh = p_begin == 0;  // no state yet: start from +∞ and no index instead of loading
+    const vector_type infinity = V::set1(std::numeric_limits<T>::infinity());
+    vector_type none = V::zero();
+    if (fresh) {
+      alignas(64) lane_index all_none[density_lanes];
+      std::fill_n(all_none, density_lanes, std::numeric_limits<lane_index>::max());
+      none = V::load_bits(all_none);
+    }
+    vector_type b[R][vectors], a[R][vectors], id[R][vectors];
+#pragma GCC unroll 16
+    for (std::size_t r = 0; r < R; ++r) {
+#pragma GCC unroll 16
+      for (std::size_t v = 0; v < vectors; ++v) {
+        b[r][v] = fresh ? infinity : V::load(least + r * density_lanes + v * width);
+        a[r][v] = fresh ? infinity : V::load(above + r * density_lanes + v * width);
+        id[r][v] = fresh ? none : V::load_bits(least_index + r * density_lanes + v * width);
+      }
+    }
+    auto step = [&]<bool Edge>(std::size_t p) {
+      vector_type candidate[vectors];
+#pragma GCC unroll 16
+      for (std::size_t v = 0; v < vectors; ++v)
+        candidate[v] = V::load_bits(column_index + p * density_lanes + v * width);
+      compute_rows<R, false>(slot0, p, [&](std::size_t r, std::size_t v, vector_type s) {
+        auto valid = V::all();
+        if constexpr (Edge) {
+          const std::size_t first = p * density_lanes + v * width;  // rank of the register's first column
+          const std::size_t rank = slot0 + r;
+          const std::size_t count = rank >= row_end || rank <= first ? 0 : std::min(width, rank - first);
+          if (count == 0) return;
+          if (count < width) valid = V::lanes_below(count);
+        }
+        const auto lt = V::both(V::less(s, b[r][v]), valid);
+        const auto gt = V::both(V::less(b[r][v], s), valid);
+        const auto eq = V::both(V::equal(s, b[r][v]), valid);
+        a[r][v] = V::select(lt, b[r][v], V::select(gt, V::min(a[r][v], s), a[r][v]));
+        id[r][v] = V::select(lt, candidate[v], V::select(eq, V::min_bits(id[r][v], candidate[v]), id[r][v]));
+        b[r][v] = V::select(lt, s, b[r][v]);
+      });
+    };
+    const std::size_t edge_panel = slot0 / density_lanes;
+    for (std::size_t p = p_begin; p < std::min(p_end, edge_panel); ++p) step.template operator()<false>(p);
+    if (p_begin <= edge_panel && edge_panel < p_end) step.template operator()<true>(edge_panel);
+#pragma GCC unroll 16
+    for (std::size_t r = 0; r < R; ++r) {
+#pragma GCC unroll 16
+      for (std::size_t v = 0; v < vectors; ++v) {
+        V::store(least + r * density_lanes + v * width, b[r][v]);
+        V::store(above + r * density_lanes + v * width, a[r][v]);
+        V::store_bits(least_index + r * density_lanes + v * width, id[r][v]);
+      }
+    }
+  }
+
+  /// The end of a row's scan (16 lanes of least / least_index / above): δ* = the least rounded distance, j = the
+  /// least index at it over the lanes; returns false when the row must be rescanned (a lane's `above` rounds
+  /// to δ* as well).
+  static bool finish_scan(const T* least, const lane_index* least_index, const T* above, T& distance,
+                          lane_index& index) noexcept requires scan_nearest {
+    vector_type root[vectors];
+    vector_type smallest = V::zero();
+#pragma GCC unroll 16
+    for (std::size_t v = 0; v < vectors; ++v) {
+      const vector_type x = V::load(least + v * width);
+      root[v] = Squared ? x : V::sqrt(x);
+      smallest = v == 0 ? root[v] : V::min(smallest, root[v]);
+    }
+    const T d = V::reduce_min(smallest);
+    const vector_type dv = V::set1(d);
+    lane_index j = std::numeric_limits<lane_index>::max();
+    bool open = false;
+#pragma GCC unroll 16
+    for (std::size_t v = 0; v < vectors; ++v) {
+      j = std::min(
+          j, static_cast<lane_index>(V::reduce_min_bits(V::equal(root[v], dv), V::load_bits(least_index + v * width))));
+      const vector_type x = V::load(above + v * width);
+      open |= V::any(V::equal(Squared ? x : V::sqrt(x), dv));
+    }
+    distance = d;
+    index = j;
+    return !open;
+  }
+  [[nodiscard]] std::size_t dimension() const noexcept { return d_; }
+
+  // ---- the density pass's off-diagonal micro-blocks with the row lanes in registers (AVX-512) ----
+  static constexpr bool accumulate_fused = scan_nearest;
+  /// Rows per step: their 16 row lanes (two registers of doubles each) stay in registers across the panels.
+  static constexpr std::size_t accumulate_rows = vectors == 1 ? 8 : 4;
+
+  /// For the 16 rows from row0 (all below n) against tile panels [p_begin, p_end) (all columns below n; global
+  /// panel = panel0 + p), in ascending p: row_lanes[r·16 + l] += c and column_lanes[p·256 + r·16 + l] += c with
+  /// c = contribution(double(δ)) — the same additions in the same order as add_contributions after block(), with
+  /// neither the distances nor the row lanes going through memory. `contribution` maps a register of doubles.
+  template <class Contribution, class D = simd::Vec<double>>  // D a parameter: only instantiated on AVX-512
+  void accumulate(std::size_t row0, std::size_t panel0, std::size_t p_begin, std::size_t p_end, double* row_lanes,
+                  double* column_lanes, const Contribution& contribution) const noexcept requires accumulate_fused {
+    constexpr std::size_t R = accumulate_rows;
+    constexpr std::size_t L = density_lanes;
+    constexpr std::size_t DV = L / D::width;  // registers of doubles per 16 lanes
+    for (std::size_t h = 0; h < L; h += R) {
+      typename D::type lanes[R][DV];
+#pragma GCC unroll 16
+      for (std::size_t r = 0; r < R; ++r) {
+#pragma GCC unroll 16
+        for (std::size_t v = 0; v < DV; ++v) lanes[r][v] = D::load(row_lanes + (h + r) * L + v * D::width);
+      }
+      for (std::size_t p = p_begin; p < p_end; ++p) {
+        double* columns = column_lanes + p * L * L + h * L;
+        compute_rows<R, !Squared>(row0 + h, panel0 + p, [&](std::size_t r, std::size_t v, vector_type distance) {
+          if constexpr (sizeof(T) == 4) {  // 16 floats: two registers of doubles
+            typename D::type low, high;
+            V::widen(distance, low, high);
+            low = contribution(low);
+            high = contribution(high);
+            lanes[r][0] = D::add(lanes[r][0], low);
+            lanes[r][1] = D::add(lanes[r][1], high);
+            D::store(columns + r * L, D::add(D::load(columns + r * L), low));
+            D::store(columns + r * L + D::width, D::add(D::load(columns + r * L + D::width), high));
+          } else {
+            const typename D::type c = contribution(distance);
+            lanes[r][v] = D::add(lanes[r][v], c);
+            D::store(columns + r * L + v * D::width, D::add(D::load(columns + r * L + v * D::width), c));
+          }
+        });
+      }
+#pragma GCC unroll 16
+      for (std::size_t r = 0; r < R; ++r) {
+#pragma GCC unroll 16
+        for (std::size_t v = 0; v < DV; ++v) D::store(row_lanes + (h + r) * L + v * D::width, lanes[r][v]);
+      }
     }
   }
 
@@ -256,6 +417,29 @@ inline void add_contributions_masked(const Value* __restrict distance, std::size
   }
 }
 
+/// The contribution of a density policy on a register of doubles, bit for bit the scalar one, for the policies
+/// that have it (the others take the scalar loop of add_contributions).
+template <class Policy>
+struct vector_contribution {
+  static constexpr bool available = false;
+};
+#if defined(__AVX512F__) && !defined(CAIRN_DETAIL_DENSITY_SCALAR)
+template <>
+struct vector_contribution<InverseSum> {
+  static constexpr bool available = true;
+  static __m512d apply(__m512d distance) noexcept { return distance; }
+};
+template <>
+struct vector_contribution<SumInverse> {
+  static constexpr bool available = true;
+  static __m512d apply(__m512d distance) noexcept {  // δ > 0 ? 1 / δ : 0, as SumInverse::contribution
+    using D = simd::Vec<double>;
+    const auto positive = D::less(D::zero(), distance);
+    return D::select(positive, D::div(D::set1(1.0), D::select(positive, distance, D::set1(1.0))), D::zero());
+  }
+};
+#endif
+
 /// sum[i] = Σ_{j≠i} policy.contribution(δ(i, j)) in the canonical order. With blocks of 128 points:
 ///   sum[i] = (…((0 + P(i,0)) + P(i,1)) … + P(i,last))     (every block, ascending),
 ///   P(i,J) = lane_tree(lane), lane[l] = sequential double sum, over j ∈ J with j ≡ l (mod 16), j ≠ i, in
@@ -311,7 +495,17 @@ std::vector<double> canonical_density_sums(const Source& source, std::size_t n, 
       } else {
         std::fill_n(row_lanes, L * L, 0.0);
       }
-      for (std::size_t p = diagonal ? g + 1 : 0; p < panels; ++p) {
+      std::size_t p_first = diagonal ? g + 1 : 0;
+      if constexpr (requires { requires Source::accumulate_fused; } && vector_contribution<Policy>::available) {
+        // Panels whose 16 columns are all real, for a group whose 16 rows are: the fused kernel; the rest below.
+        const std::size_t full = row0 + L <= n ? std::min(panels, (n - j_begin) / L) : 0;
+        if (p_first < full) {
+          source.accumulate(row0, j_begin / L, p_first, full, row_lanes, column_lanes[0],
+                            [](auto x) { return vector_contribution<Policy>::apply(x); });
+          p_first = full;
+        }
+      }
+      for (std::size_t p = p_first; p < panels; ++p) {
         const std::size_t column0 = j_begin + p * L;
         const bool edge = row0 + L > n || column0 + L > n;
         double* columns = column_lanes[p];
@@ -530,6 +724,83 @@ void nearest_denser_rows(std::size_t rows, const RankOf& rank_of, const Block& b
       threads);
 }
 
+/// The parent pass on squared keys (PackedEuclidean with scan_nearest; the same result as nearest_denser_rows).
+/// The rule is argmin over denser q of (δ(row, q), index[q]) with δ the rounded root of the squared distance s.
+/// The root is monotone, so each (row, lane) keeps only: the least s (`least`), the least index among the
+/// candidates at exactly that s, and the least s strictly above it (`above`) — all independent of the visiting
+/// order. At the end of a row: δ* = min over lanes of root(least); the answer is the least index over the lanes
+/// with root(least) = δ*, unless some lane has root(above) = δ* too (two different squared distances with the
+/// same rounded root, one of which is not its lane's least): then the row is rescanned with the exact rule on
+/// rounded distances. Rows are scanned scan_rows at a time with their state in registers across a chunk of
+/// panels sized to stay in L2; row blocks of 128 are independent (largest first).
+template <class T, bool Squared>
+void nearest_denser_scan(const PackedEuclidean<T, Squared>& source, std::size_t n, const std::size_t* index,
+                         int threads, std::vector<std::size_t>& parent, std::vector<double>& edge) {
+  using Source = PackedEuclidean<T, Squared>;
+  using lane_index = typename Source::lane_index;
+  constexpr std::size_t L = density_lanes;
+  constexpr std::size_t B = density_block;
+  constexpr std::size_t R = Source::scan_rows;
+  constexpr lane_index none = std::numeric_limits<lane_index>::max();
+  constexpr T infinity = std::numeric_limits<T>::infinity();
+  std::vector<lane_index> column_index(block_count(n, L) * L, none);
+  for (std::size_t q = 0; q < n; ++q) column_index[q] = static_cast<lane_index>(index[q]);
+  // Panels per chunk: their packed columns (16·d scalars each) take at most 256 KiB.
+  const std::size_t chunk = std::max<std::size_t>(1, (std::size_t{256} << 10) / (L * source.dimension() * sizeof(T)));
+  const std::size_t blocks = block_count(n, B);
+
+  parallel_for(
+      blocks,
+      [&](std::size_t b) {
+        const std::size_t I = blocks - 1 - b;
+        const std::size_t slot_begin = I * B;
+        const std::size_t slot_end = std::min(n, slot_begin + B);
+        const std::size_t steps = block_count(slot_end - slot_begin, R);
+        alignas(64) T least[B * L];
+        alignas(64) T above[B * L];
+        alignas(64) lane_index least_index[B * L];
+        // The first chunk starts each row's state in registers; a row that no chunk scans (rank 0) is skipped below.
+        const std::size_t panels = block_count(slot_end - 1, L);  // columns of rank < the highest row rank
+        for (std::size_t c0 = 0; c0 < panels; c0 += chunk) {
+          const std::size_t c1 = std::min(panels, c0 + chunk);
+          for (std::size_t m = 0; m < steps; ++m) {
+            const std::size_t slot0 = slot_begin + m * R;
+            const std::size_t last = std::min(slot_end, slot0 + R) - 1;  // the step's highest real row
+            const std::size_t p_end = std::min(c1, block_count(last, L));
+            if (c0 >= p_end) continue;
+            const std::size_t at = m * R * L;
+            source.scan(slot0, slot_end, c0, p_end, column_index.data(), least + at, least_index + at, above + at);
+          }
+        }
+        for (std::size_t slot = std::max<std::size_t>(slot_begin, 1); slot < slot_end; ++slot) {
+          const std::size_t at = (slot - slot_begin) * L;
+          T d;
+          lane_index j;
+          const bool open = !Source::finish_scan(least + at, least_index + at, above + at, d, j);
+          if (open) {  // rare: the exact rule over the row's rounded distances
+            alignas(64) T distance[L * L];
+            const std::size_t row0 = slot / Source::rows * Source::rows;
+            d = infinity;
+            j = none;
+            for (std::size_t p = 0; p * L < slot; ++p) {
+              source.block(row0, p, distance);
+              for (std::size_t l = 0; l < L && p * L + l < slot; ++l) {
+                const T x = distance[(slot - row0) * L + l];
+                const lane_index c = column_index[p * L + l];
+                if (x < d || (x == d && c < j)) {
+                  d = x;
+                  j = c;
+                }
+              }
+            }
+          }
+          parent[index[slot]] = static_cast<std::size_t>(j);
+          edge[index[slot]] = static_cast<double>(d);
+        }
+      },
+      threads);
+}
+
 /// nearest_denser_rows for every point, the source in density order serving as rows and columns.
 /// O(n²/2) evaluations.
 template <class Source>
@@ -538,7 +809,9 @@ void nearest_denser(const Source& source, std::size_t n, const std::size_t* inde
   using value_type = typename Source::value_type;
   const auto rank_of = [](std::size_t slot) { return slot; };
   const auto block = [&](std::size_t slot0, std::size_t panel, value_type* out) { source.block(slot0, panel, out); };
-  if constexpr (requires { requires Source::fused_nearest; }) {
+  if constexpr (requires { requires Source::scan_nearest; }) {
+    nearest_denser_scan(source, n, index, threads, parent, edge);
+  } else if constexpr (requires { requires Source::fused_nearest; }) {
     const auto fused = [&]<bool Partial>(std::size_t slot0, std::size_t panel,
                                          const lane_index_t<value_type>* candidate, value_type* best,
                                          lane_index_t<value_type>* best_index, const std::size_t* valid) {

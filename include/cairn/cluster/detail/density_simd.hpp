@@ -27,6 +27,10 @@ namespace cairn::detail::simd {
 /// With width > 1 also: `mask`, less / equal (ordered), any, select(m, a, b) = m ? a : b per lane, both (and),
 /// lanes_below(k) (lanes 0 … k−1 set, 0 < k < width), and
 /// load_bits / store_bits, which move the bit patterns of unsigned integers of T's size through T registers.
+/// AVX-512 only (the squared-key parent scan and the fused density accumulation, which need 32 registers):
+/// min (of two non-NaN values), min_bits (unsigned minimum of the bit patterns), all (every lane set),
+/// reduce_min (least lane), reduce_min_bits(m, a) (least bit pattern among the lanes in m, all ones when m is
+/// empty); Vec<float>::widen (to two registers of doubles); Vec<double>::add and div.
 template <class T>
 struct Vec;
 
@@ -57,6 +61,37 @@ struct Vec<float> {
   static mask lanes_below(std::size_t k) noexcept { return static_cast<mask>((1u << k) - 1u); }  // 0 < k < 16
   static type load_bits(const std::uint32_t* p) noexcept { return _mm512_castsi512_ps(_mm512_loadu_si512(p)); }
   static void store_bits(std::uint32_t* p, type a) noexcept { _mm512_storeu_si512(p, _mm512_castps_si512(a)); }
+  // For the squared-key parent scan (only where there are 32 registers and mask registers):
+  // (maskz forms with a full mask: the plain ones trip GCC 12's -Wmaybe-uninitialized, as sqrt above)
+  static type min(type a, type b) noexcept { return _mm512_maskz_min_ps(all(), a, b); }
+  static type min_bits(type a, type b) noexcept {  // unsigned minimum of the bit patterns
+    return _mm512_castsi512_ps(_mm512_maskz_min_epu32(all(), _mm512_castps_si512(a), _mm512_castps_si512(b)));
+  }
+  static mask all() noexcept { return static_cast<mask>(0xFFFF); }
+  /// The 16 lanes as two registers of 8 doubles (exact).
+  static void widen(type a, __m512d& low, __m512d& high) noexcept {
+    low = _mm512_maskz_cvtps_pd(0xFF, _mm256_castpd_ps(_mm512_maskz_extractf64x4_pd(0xF, _mm512_castps_pd(a), 0)));
+    high = _mm512_maskz_cvtps_pd(0xFF, _mm256_castpd_ps(_mm512_maskz_extractf64x4_pd(0xF, _mm512_castps_pd(a), 1)));
+  }
+  // Halving reductions written out with masked extracts: GCC 12's _mm512_reduce_* and 512 → 256 casts trip the
+  // same warning.
+  static float reduce_min(type a) noexcept {
+    const __m256 lo = _mm256_castpd_ps(_mm512_maskz_extractf64x4_pd(0xF, _mm512_castps_pd(a), 0));
+    const __m256 hi = _mm256_castpd_ps(_mm512_maskz_extractf64x4_pd(0xF, _mm512_castps_pd(a), 1));
+    const __m256 m8 = _mm256_min_ps(lo, hi);
+    const __m128 m4 = _mm_min_ps(_mm256_castps256_ps128(m8), _mm256_extractf128_ps(m8, 1));
+    const __m128 m2 = _mm_min_ps(m4, _mm_movehl_ps(m4, m4));
+    return _mm_cvtss_f32(_mm_min_ss(m2, _mm_shuffle_ps(m2, m2, 1)));
+  }
+  /// The least bit pattern (as unsigned) of the lanes in m; all ones when m is empty.
+  static std::uint32_t reduce_min_bits(mask m, type a) noexcept {
+    const __m512i x = _mm512_mask_blend_epi32(m, _mm512_set1_epi32(-1), _mm512_castps_si512(a));
+    const __m256i m8 =
+        _mm256_min_epu32(_mm512_maskz_extracti64x4_epi64(0xF, x, 0), _mm512_maskz_extracti64x4_epi64(0xF, x, 1));
+    const __m128i m4 = _mm_min_epu32(_mm256_castsi256_si128(m8), _mm256_extracti128_si256(m8, 1));
+    const __m128i m2 = _mm_min_epu32(m4, _mm_shuffle_epi32(m4, 0x4E));
+    return static_cast<std::uint32_t>(_mm_cvtsi128_si32(_mm_min_epu32(m2, _mm_shuffle_epi32(m2, 0xB1))));
+  }
 };
 
 template <>
@@ -79,6 +114,25 @@ struct Vec<double> {
   static mask lanes_below(std::size_t k) noexcept { return static_cast<mask>((1u << k) - 1u); }  // 0 < k < 8
   static type load_bits(const std::uint64_t* p) noexcept { return _mm512_castsi512_pd(_mm512_loadu_si512(p)); }
   static void store_bits(std::uint64_t* p, type a) noexcept { _mm512_storeu_si512(p, _mm512_castpd_si512(a)); }
+  static type min(type a, type b) noexcept { return _mm512_maskz_min_pd(all(), a, b); }
+  static type min_bits(type a, type b) noexcept {
+    return _mm512_castsi512_pd(_mm512_maskz_min_epu64(all(), _mm512_castpd_si512(a), _mm512_castpd_si512(b)));
+  }
+  static mask all() noexcept { return static_cast<mask>(0xFF); }
+  static type add(type a, type b) noexcept { return _mm512_add_pd(a, b); }
+  static type div(type a, type b) noexcept { return _mm512_div_pd(a, b); }
+  static double reduce_min(type a) noexcept {
+    const __m256d m4 = _mm256_min_pd(_mm512_maskz_extractf64x4_pd(0xF, a, 0), _mm512_maskz_extractf64x4_pd(0xF, a, 1));
+    const __m128d m2 = _mm_min_pd(_mm256_castpd256_pd128(m4), _mm256_extractf128_pd(m4, 1));
+    return _mm_cvtsd_f64(_mm_min_sd(m2, _mm_unpackhi_pd(m2, m2)));
+  }
+  static std::uint64_t reduce_min_bits(mask m, type a) noexcept {
+    const __m512i x = _mm512_mask_blend_epi64(m, _mm512_set1_epi64(-1), _mm512_castpd_si512(a));
+    const __m256i m4 =
+        _mm256_min_epu64(_mm512_maskz_extracti64x4_epi64(0xF, x, 0), _mm512_maskz_extracti64x4_epi64(0xF, x, 1));
+    const __m128i m2 = _mm_min_epu64(_mm256_castsi256_si128(m4), _mm256_extracti128_si256(m4, 1));
+    return static_cast<std::uint64_t>(_mm_cvtsi128_si64(_mm_min_epu64(m2, _mm_unpackhi_epi64(m2, m2))));
+  }
 };
 
 #elif defined(__AVX__)
