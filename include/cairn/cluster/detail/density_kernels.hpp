@@ -154,36 +154,42 @@ class PackedEuclidean {
   }
 
   /// Σ_k (y_k − x_k)² (then its square root when Root) for Rows rows from row0 (inside one 16-aligned group)
-  /// against the panel's 16 columns, handed to sink(r, v, register).
-  template <std::size_t Rows, bool Root, class Sink>
+  /// against the 16·Panels columns of panels panel … panel + Panels − 1, handed to sink(r, c, register) with
+  /// c = q·(16 / width) + v for panel panel + q, register v. Rows·Panels·16/width independent accumulators: at
+  /// least 8 keep both FMA pipes busy (their latency is 4 cycles).
+  template <std::size_t Rows, bool Root, std::size_t Panels = 1, class Sink>
   void compute_rows(std::size_t row0, std::size_t panel, Sink&& sink) const noexcept {
-    const T* x = data_.data() + (row0 / density_lanes) * density_lanes * d_ + row0 % density_lanes;
-    const T* y = data_.data() + panel * density_lanes * d_;
-    vector_type acc[Rows][vectors];
+    constexpr std::size_t C = Panels * vectors;
+    const std::size_t panel_size = density_lanes * d_;
+    const T* x = data_.data() + (row0 / density_lanes) * panel_size + row0 % density_lanes;
+    const T* y = data_.data() + panel * panel_size;
+    vector_type acc[Rows][C];
 #pragma GCC unroll 16
     for (std::size_t r = 0; r < Rows; ++r) {
 #pragma GCC unroll 16
-      for (std::size_t v = 0; v < vectors; ++v) acc[r][v] = V::zero();
+      for (std::size_t c = 0; c < C; ++c) acc[r][c] = V::zero();
     }
     for (std::size_t k = 0; k < d_; ++k) {
-      vector_type yk[vectors];
+      vector_type yk[C];
 #pragma GCC unroll 16
-      for (std::size_t v = 0; v < vectors; ++v) yk[v] = V::load(y + k * density_lanes + v * width);
+      for (std::size_t c = 0; c < C; ++c) {
+        yk[c] = V::load(y + (c / vectors) * panel_size + k * density_lanes + (c % vectors) * width);
+      }
       const T* xk = x + k * density_lanes;
 #pragma GCC unroll 16
       for (std::size_t r = 0; r < Rows; ++r) {
         const vector_type xr = V::set1(xk[r]);
 #pragma GCC unroll 16
-        for (std::size_t v = 0; v < vectors; ++v) {
-          const vector_type t = V::sub(yk[v], xr);
-          acc[r][v] = V::mul_add(t, t, acc[r][v]);
+        for (std::size_t c = 0; c < C; ++c) {
+          const vector_type t = V::sub(yk[c], xr);
+          acc[r][c] = V::mul_add(t, t, acc[r][c]);
         }
       }
     }
 #pragma GCC unroll 16
     for (std::size_t r = 0; r < Rows; ++r) {
 #pragma GCC unroll 16
-      for (std::size_t v = 0; v < vectors; ++v) sink(r, v, Root ? V::sqrt(acc[r][v]) : acc[r][v]);
+      for (std::size_t c = 0; c < C; ++c) sink(r, c, Root ? V::sqrt(acc[r][c]) : acc[r][c]);
     }
   }
 
@@ -225,15 +231,20 @@ class PackedEuclidean {
         id[r][v] = fresh ? none : V::load_bits(least_index + r * density_lanes + v * width);
       }
     }
-    auto step = [&]<bool Edge>(std::size_t p) {
-      vector_type candidate[vectors];
+    // Panels p … p + Panels − 1 at once, for enough independent sums (the lane state does not depend on the order
+    // in which the candidates arrive). Measured at n = 4096, d = 128, float: 1 panel (4 sums, FMA-latency bound)
+    // +32 % against the previous kernel, 2 panels +12 %, 3 panels +5 %.
+    auto step = [&]<bool Edge, std::size_t Panels>(std::size_t p) {
+      vector_type candidate[Panels * vectors];
 #pragma GCC unroll 16
-      for (std::size_t v = 0; v < vectors; ++v)
-        candidate[v] = V::load_bits(column_index + p * density_lanes + v * width);
-      compute_rows<R, false>(slot0, p, [&](std::size_t r, std::size_t v, vector_type s) {
+      for (std::size_t c = 0; c < Panels * vectors; ++c) {
+        candidate[c] = V::load_bits(column_index + p * density_lanes + c * width);
+      }
+      compute_rows<R, false, Panels>(slot0, p, [&](std::size_t r, std::size_t c, vector_type s) {
+        const std::size_t v = c % vectors;
         auto valid = V::all();
         if constexpr (Edge) {
-          const std::size_t first = p * density_lanes + v * width;  // rank of the register's first column
+          const std::size_t first = p * density_lanes + c * width;  // rank of the register's first column
           const std::size_t rank = slot0 + r;
           const std::size_t count = rank >= row_end || rank <= first ? 0 : std::min(width, rank - first);
           if (count == 0) return;
@@ -243,13 +254,19 @@ class PackedEuclidean {
         const auto gt = V::both(V::less(b[r][v], s), valid);
         const auto eq = V::both(V::equal(s, b[r][v]), valid);
         a[r][v] = V::select(lt, b[r][v], V::select(gt, V::min(a[r][v], s), a[r][v]));
-        id[r][v] = V::select(lt, candidate[v], V::select(eq, V::min_bits(id[r][v], candidate[v]), id[r][v]));
+        id[r][v] = V::select(lt, candidate[c], V::select(eq, V::min_bits(id[r][v], candidate[c]), id[r][v]));
         b[r][v] = V::select(lt, s, b[r][v]);
       });
     };
     const std::size_t edge_panel = slot0 / density_lanes;
-    for (std::size_t p = p_begin; p < std::min(p_end, edge_panel); ++p) step.template operator()<false>(p);
-    if (p_begin <= edge_panel && edge_panel < p_end) step.template operator()<true>(edge_panel);
+    const std::size_t full_end = std::min(p_end, edge_panel);
+    std::size_t p = p_begin;
+    if constexpr (vectors == 1) {  // 3 panels: 12 sums, and the registers still hold the state (3 in double spill)
+      for (; p + 3 <= full_end; p += 3) step.template operator()<false, 3>(p);
+    }
+    for (; p + 2 <= full_end; p += 2) step.template operator()<false, 2>(p);
+    if (p < full_end) step.template operator()<false, 1>(p);
+    if (p_begin <= edge_panel && edge_panel < p_end) step.template operator()<true, 1>(edge_panel);
 #pragma GCC unroll 16
     for (std::size_t r = 0; r < R; ++r) {
 #pragma GCC unroll 16
