@@ -313,46 +313,60 @@ class PackedEuclidean {
   /// Rows per step: their 16 row lanes (two registers of doubles each) stay in registers across the panels.
   static constexpr std::size_t accumulate_rows = vectors == 1 ? 8 : 4;
 
-  /// For the 16 rows from row0 (all below n) against tile panels [p_begin, p_end) (all columns below n; global
-  /// panel = panel0 + p), in ascending p: row_lanes[r·16 + l] += c and column_lanes[p·256 + r·16 + l] += c with
-  /// c = contribution(double(δ)) — the same additions in the same order as add_contributions after block(), with
-  /// neither the distances nor the row lanes going through memory. `contribution` maps a register of doubles.
+  /// For the 16 rows from row0 (all below n) against tile panels [p_begin, p_end) (global panel = panel0 + p; the
+  /// last one's columns from last_columns on are padding and count nothing), in ascending p: row_lanes[r·16 + l] += c
+  /// and column_lanes[p·256 + r·16 + l] += c with c = contribution(double(δ)) — the same additions in the same order as
+  /// add_contributions after block(), with neither the distances nor the row lanes going through memory. `contribution`
+  /// maps a register of doubles.
   template <class Contribution, class D = simd::Vec<double>>  // D a parameter: only instantiated on AVX-512
-  void accumulate(std::size_t row0, std::size_t panel0, std::size_t p_begin, std::size_t p_end, double* row_lanes,
-                  double* column_lanes, const Contribution& contribution) const noexcept requires accumulate_fused {
+  void accumulate(std::size_t row0, std::size_t panel0, std::size_t p_begin, std::size_t p_end,
+                  std::size_t last_columns, double* row_lanes, double* column_lanes,
+                  const Contribution& contribution) const noexcept requires accumulate_fused {
     constexpr std::size_t R = accumulate_rows;
     constexpr std::size_t L = density_lanes;
-    constexpr std::size_t DV = L / D::width;  // registers of doubles per 16 lanes
+    constexpr std::size_t W = D::width;
+    constexpr std::size_t DV = L / W;  // registers of doubles per 16 lanes
+    // The last panel's columns from last_columns on are padding: their contributions become +0.0, which leaves
+    // every accumulator's bits as they are (as in add_contributions_masked).
+    typename D::mask keep[DV];
+    for (std::size_t v = 0; v < DV; ++v) {
+      const std::size_t first = v * W;
+      keep[v] = last_columns >= first + W ? D::all()
+                : last_columns > first    ? D::lanes_below(last_columns - first)
+                                          : typename D::mask{};
+    }
     for (std::size_t h = 0; h < L; h += R) {
       typename D::type lanes[R][DV];
 #pragma GCC unroll 16
       for (std::size_t r = 0; r < R; ++r) {
 #pragma GCC unroll 16
-        for (std::size_t v = 0; v < DV; ++v) lanes[r][v] = D::load(row_lanes + (h + r) * L + v * D::width);
+        for (std::size_t v = 0; v < DV; ++v) lanes[r][v] = D::load(row_lanes + (h + r) * L + v * W);
       }
-      for (std::size_t p = p_begin; p < p_end; ++p) {
+      auto step = [&]<bool Edge>(std::size_t p) {
         double* columns = column_lanes + p * L * L + h * L;
+        const auto add = [&](std::size_t r, std::size_t v, typename D::type c) {
+          if constexpr (Edge) c = D::select(keep[v], c, D::zero());
+          lanes[r][v] = D::add(lanes[r][v], c);
+          D::store(columns + r * L + v * W, D::add(D::load(columns + r * L + v * W), c));
+        };
         compute_rows<R, !Squared>(row0 + h, panel0 + p, [&](std::size_t r, std::size_t v, vector_type distance) {
           if constexpr (sizeof(T) == 4) {  // 16 floats: two registers of doubles
             typename D::type low, high;
             V::widen(distance, low, high);
-            low = contribution(low);
-            high = contribution(high);
-            lanes[r][0] = D::add(lanes[r][0], low);
-            lanes[r][1] = D::add(lanes[r][1], high);
-            D::store(columns + r * L, D::add(D::load(columns + r * L), low));
-            D::store(columns + r * L + D::width, D::add(D::load(columns + r * L + D::width), high));
+            add(r, 0, contribution(low));
+            add(r, 1, contribution(high));
           } else {
-            const typename D::type c = contribution(distance);
-            lanes[r][v] = D::add(lanes[r][v], c);
-            D::store(columns + r * L + v * D::width, D::add(D::load(columns + r * L + v * D::width), c));
+            add(r, v, contribution(distance));
           }
         });
-      }
+      };
+      const std::size_t full_end = last_columns < L ? p_end - 1 : p_end;
+      for (std::size_t p = p_begin; p < full_end; ++p) step.template operator()<false>(p);
+      if (full_end < p_end) step.template operator()<true>(full_end);
 #pragma GCC unroll 16
       for (std::size_t r = 0; r < R; ++r) {
 #pragma GCC unroll 16
-        for (std::size_t v = 0; v < DV; ++v) D::store(row_lanes + (h + r) * L + v * D::width, lanes[r][v]);
+        for (std::size_t v = 0; v < DV; ++v) D::store(row_lanes + (h + r) * L + v * W, lanes[r][v]);
       }
     }
   }
@@ -514,12 +528,12 @@ std::vector<double> canonical_density_sums(const Source& source, std::size_t n, 
       }
       std::size_t p_first = diagonal ? g + 1 : 0;
       if constexpr (requires { requires Source::accumulate_fused; } && vector_contribution<Policy>::available) {
-        // Panels whose 16 columns are all real, for a group whose 16 rows are: the fused kernel; the rest below.
-        const std::size_t full = row0 + L <= n ? std::min(panels, (n - j_begin) / L) : 0;
-        if (p_first < full) {
-          source.accumulate(row0, j_begin / L, p_first, full, row_lanes, column_lanes[0],
+        // A group whose 16 rows are real points: the fused kernel (the last panel may be partial).
+        if (row0 + L <= n && p_first < panels) {
+          const std::size_t last_columns = std::min(L, n - (j_begin + (panels - 1) * L));
+          source.accumulate(row0, j_begin / L, p_first, panels, last_columns, row_lanes, column_lanes[0],
                             [](auto x) { return vector_contribution<Policy>::apply(x); });
-          p_first = full;
+          p_first = panels;
         }
       }
       for (std::size_t p = p_first; p < panels; ++p) {
