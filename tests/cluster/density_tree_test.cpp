@@ -665,6 +665,23 @@ TEST_CASE("DensityTree: the parent pass equals the rule on random orders", "[den
   }
 }
 
+TEST_CASE("DensityTree: packing rows in registers gives the same panels as the coordinate loop",
+          "[density_tree][fast]") {
+  // A row-major float block (point stride 30, 20 coordinates: a full and a partial group of 16) takes the
+  // register transpose on AVX-512; its column-major copy takes the coordinate loop. Same panels, same tree.
+  const Coords wide = make_coords(91, 300, 30, Values::real, 0.05);
+  const auto all = to_matrix<float, Eigen::RowMajor>(wide);
+  const auto block = all.middleCols(3, 20);
+  const Eigen::MatrixXf copy = block;
+  for (const bool inverse_sum : {true, false}) {
+    const auto build = [&](const auto& points) {
+      return inverse_sum ? cairn::DensityTree(points)
+                         : cairn::DensityTree(points, cairn::Euclidean{}, cairn::SumInverse{});
+    };
+    require_equal(build(block), build(copy));
+  }
+}
+
 TEST_CASE("DensityTree: bit-identical for any thread count", "[density_tree][threads]") {
   // 1100 points (9 tile rows of 128), d = 16: n²·d is above 2²⁴, from where the fast path uses several threads.
   const Coords x = make_coords(31, 1100, 16, Values::real, 0.05);

@@ -79,11 +79,6 @@ struct DensityTree {
 
 namespace detail {
 
-/// ρ_j > ρ_i, or equal densities and j < i.
-inline bool denser_than(const std::vector<double>& density, std::size_t j, std::size_t i) noexcept {
-  return density[j] > density[i] || (density[j] == density[i] && j < i);
-}
-
 /// Fills order, rank and subtree_size once density and parent are known.
 inline void finish_density_tree(DensityTree& tree) {
   const std::size_t n = tree.density.size();
@@ -99,8 +94,10 @@ inline void sort_by_density(DensityTree& tree) {
   const std::size_t n = tree.density.size();
   tree.order.resize(n);
   std::iota(tree.order.begin(), tree.order.end(), std::size_t{0});
+  // Densest first: ρ descending, then index ascending.
+  const double* rho = tree.density.data();
   std::sort(tree.order.begin(), tree.order.end(),
-            [&](std::size_t a, std::size_t b) { return denser_than(tree.density, a, b); });
+            [rho](std::size_t a, std::size_t b) { return rho[a] > rho[b] || (rho[a] == rho[b] && a < b); });
   tree.rank.resize(n);
   for (std::size_t r = 0; r < n; ++r) tree.rank[tree.order[r]] = r;
 }

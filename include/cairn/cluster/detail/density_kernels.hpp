@@ -88,6 +88,13 @@ class PackedEuclidean {
   /// Packs view's points, slot s holding point index[s] (or s when index is null). O(n·d).
   template <class View>
   void pack(const View& view, const std::size_t* index) {
+    if constexpr (
+        requires { requires View::strided; } && requires(vector_type * r) { V::transpose16(r); }) {
+      if (view.coordinate_stride() == 1) {  // rows of contiguous coordinates: 16 × 16 transposes in registers
+        pack_rows(view.data(), view.point_stride(), index);
+        return;
+      }
+    }
     const std::size_t panels = block_count(n_, density_lanes);
     for (std::size_t p = 0; p < panels; ++p) {
       T* panel = data_.data() + p * density_lanes * d_;
@@ -99,6 +106,32 @@ class PackedEuclidean {
         }
         const std::size_t i = index == nullptr ? s : index[s];
         for (std::size_t k = 0; k < d_; ++k) panel[k * density_lanes + l] = static_cast<T>(view.coordinate(i, k));
+      }
+    }
+  }
+
+  /// pack() for points whose coordinates are contiguous (point i at data + i·point_stride): each panel is 16 rows
+  /// of up to 16 coordinates loaded into registers and transposed (AVX-512 float). The same panels as the
+  /// scalar loop.
+  void pack_rows(const T* data, std::ptrdiff_t point_stride, const std::size_t* index) noexcept requires
+      requires(vector_type* r) {
+    V::transpose16(r);
+  }
+  {
+    const std::size_t panels = block_count(n_, density_lanes);
+    for (std::size_t p = 0; p < panels; ++p) {
+      T* panel = data_.data() + p * density_lanes * d_;
+      const T* row[density_lanes];
+      for (std::size_t l = 0; l < density_lanes; ++l) {
+        const std::size_t s = p * density_lanes + l;
+        row[l] = s < n_ ? data + static_cast<std::ptrdiff_t>(index == nullptr ? s : index[s]) * point_stride : nullptr;
+      }
+      for (std::size_t k0 = 0; k0 < d_; k0 += density_lanes) {
+        const std::size_t count = std::min(density_lanes, d_ - k0);
+        vector_type r[density_lanes];
+        for (std::size_t l = 0; l < density_lanes; ++l) r[l] = row[l] ? V::load_first(row[l] + k0, count) : V::zero();
+        V::transpose16(r);
+        for (std::size_t k = 0; k < count; ++k) V::store(panel + (k0 + k) * density_lanes, r[k]);
       }
     }
   }

@@ -68,6 +68,41 @@ struct Vec<float> {
     return _mm512_castsi512_ps(_mm512_maskz_min_epu32(all(), _mm512_castps_si512(a), _mm512_castps_si512(b)));
   }
   static mask all() noexcept { return static_cast<mask>(0xFFFF); }
+  /// Loads the first `count` (1 … 16) floats at p, the other lanes 0 (no access beyond p + count).
+  static type load_first(const float* p, std::size_t count) noexcept {
+    return _mm512_maskz_loadu_ps(count >= 16 ? all() : static_cast<mask>((1u << count) - 1u), p);
+  }
+  /// Transposes 16 registers as a 16 × 16 matrix (r[i] lane j ↔ r[j] lane i): four stages that swap the
+  /// off-diagonal b × b blocks, b = 8, 4, 2, 1, with two-source permutes.
+  static void transpose16(type* r) noexcept {
+    struct Tables {  // stage s (b = 8 >> s): lane j of the first / second result
+      alignas(64) std::int32_t low[4][16];
+      alignas(64) std::int32_t high[4][16];
+    };
+    static constexpr Tables tables = [] {
+      Tables t{};
+      for (int s = 0; s < 4; ++s) {
+        const int b = 8 >> s;
+        for (int j = 0; j < 16; ++j) {
+          t.low[s][j] = (j & b) == 0 ? j : 16 + j - b;
+          t.high[s][j] = (j & b) == 0 ? j + b : 16 + j;
+        }
+      }
+      return t;
+    }();
+#pragma GCC unroll 4
+    for (int s = 0; s < 4; ++s) {
+      const int b = 8 >> s;
+      const __m512i lo = _mm512_load_si512(tables.low[s]), hi = _mm512_load_si512(tables.high[s]);
+#pragma GCC unroll 16
+      for (int i = 0; i < 16; ++i) {
+        if ((i & b) != 0) continue;
+        const type a = r[i], c = r[i + b];
+        r[i] = _mm512_permutex2var_ps(a, lo, c);
+        r[i + b] = _mm512_permutex2var_ps(a, hi, c);
+      }
+    }
+  }
   /// The 16 lanes as two registers of 8 doubles (exact).
   static void widen(type a, __m512d& low, __m512d& high) noexcept {
     low = _mm512_maskz_cvtps_pd(0xFF, _mm256_castpd_ps(_mm512_maskz_extractf64x4_pd(0xF, _mm512_castps_pd(a), 0)));
