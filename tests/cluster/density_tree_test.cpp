@@ -655,12 +655,17 @@ TEST_CASE("DensityTree: the parent pass equals the rule on random orders", "[den
       require_exact_parents<double>(x, order, kernel_parents<double>(x, order));
     }
   }
-  SECTION("wide points: the columns come in several cache-sized chunks, 1 and 2 threads") {
-    const Coords x = make_coords(77, 700, 128, Values::integer, 0.05);  // 44 panels; 32 per chunk in float
+  SECTION("64 coordinates: the columns come in two cache-sized chunks on AVX-512, 1 and 2 threads") {
+    const Coords x = make_coords(77, 1100, 64, Values::integer, 0.05);  // 69 panels; 64 per chunk in float
     const auto order = shuffled(x.size(), 5);
     const auto one = kernel_parents<float>(x, order);
     require_exact_parents<float>(x, order, one);
     CHECK(kernel_parents<float>(x, order, 2) == one);
+  }
+  SECTION("128 coordinates (the blocked kernels on every target)") {
+    const Coords x = make_coords(78, 400, 128, Values::integer, 0.05);
+    const auto order = shuffled(x.size(), 6);
+    require_exact_parents<float>(x, order, kernel_parents<float>(x, order));
     require_exact_parents<double>(x, order, kernel_parents<double>(x, order));
   }
 }

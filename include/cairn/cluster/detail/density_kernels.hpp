@@ -234,7 +234,14 @@ class PackedEuclidean {
   // registers across a whole run of panels. No square root per pair: nearest_denser_scan takes one per row
   // at the end, and rescans the row exactly when `above` has the same rounded root as the least (see there).
   using lane_index = lane_index_t<T>;
-  static constexpr bool scan_nearest = requires(vector_type a) { V::min_bits(a, a); };
+  // Float only, and (see uses_register_kernels) up to 64 coordinates: in the grid of docs/density_tree.md the
+  // register kernels lost to the blocked ones in double at d ≥ 14 for large n and at d ≥ 42 for any n (fewer rows
+  // per step stream the columns more often), and in float at d = 128 (−7 … −14 %).
+  static constexpr bool scan_nearest = requires(vector_type a) { V::min_bits(a, a); }
+  &&sizeof(T) == 4;
+  static constexpr std::size_t register_kernel_dimensions = 64;
+  /// Whether the two register kernels (scan, accumulate) are used for this data; the blocked ones otherwise.
+  [[nodiscard]] bool uses_register_kernels() const noexcept { return scan_nearest && d_ <= register_kernel_dimensions; }
   /// Rows per scan step: 4 registers per row and vector (sum, least, index, above) must fit with the panel.
   static constexpr std::size_t scan_rows = vectors == 1 ? 4 : 2;
 
@@ -561,12 +568,14 @@ std::vector<double> canonical_density_sums(const Source& source, std::size_t n, 
       }
       std::size_t p_first = diagonal ? g + 1 : 0;
       if constexpr (requires { requires Source::accumulate_fused; } && vector_contribution<Policy>::available) {
-        // A group whose 16 rows are real points: the fused kernel (the last panel may be partial).
-        if (row0 + L <= n && p_first < panels) {
-          const std::size_t last_columns = std::min(L, n - (j_begin + (panels - 1) * L));
-          source.accumulate(row0, j_begin / L, p_first, panels, last_columns, row_lanes, column_lanes[0],
-                            [](auto x) { return vector_contribution<Policy>::apply(x); });
-          p_first = panels;
+        if (source.uses_register_kernels()) {
+          // A group whose 16 rows are real points: the fused kernel (the last panel may be partial).
+          if (row0 + L <= n && p_first < panels) {
+            const std::size_t last_columns = std::min(L, n - (j_begin + (panels - 1) * L));
+            source.accumulate(row0, j_begin / L, p_first, panels, last_columns, row_lanes, column_lanes[0],
+                              [](auto x) { return vector_contribution<Policy>::apply(x); });
+            p_first = panels;
+          }
         }
       }
       for (std::size_t p = p_first; p < panels; ++p) {
@@ -874,8 +883,12 @@ void nearest_denser(const Source& source, std::size_t n, const std::size_t* inde
   const auto rank_of = [](std::size_t slot) { return slot; };
   const auto block = [&](std::size_t slot0, std::size_t panel, value_type* out) { source.block(slot0, panel, out); };
   if constexpr (requires { requires Source::scan_nearest; }) {
-    nearest_denser_scan(source, n, index, threads, parent, edge);
-  } else if constexpr (requires { requires Source::fused_nearest; }) {
+    if (source.uses_register_kernels()) {
+      nearest_denser_scan(source, n, index, threads, parent, edge);
+      return;
+    }
+  }
+  if constexpr (requires { requires Source::fused_nearest; }) {
     const auto fused = [&]<bool Partial>(std::size_t slot0, std::size_t panel,
                                          const lane_index_t<value_type>* candidate, value_type* best,
                                          lane_index_t<value_type>* best_index, const std::size_t* valid) {
