@@ -382,6 +382,24 @@ TEST_CASE("DensityTree: generic path equals the brute-force oracle bit for bit",
   require_equal(cairn::DensityTree(points, metric, kernel), oracle_tree(n, D, kernel));
 }
 
+TEST_CASE("DensityTree: the float fast path equals the oracle at every block and panel boundary",
+          "[density_tree][oracle][fast]") {
+  // Row-major float: on AVX-512 the register packing, the fused density kernel and the squared-key parent scan,
+  // with partial panels, partial scan steps and blocks of a single row; integer coordinates keep the distances
+  // exact, so the result must equal the oracle bit for bit.
+  const auto n =
+      GENERATE(std::size_t{1}, std::size_t{2}, std::size_t{3}, std::size_t{5}, std::size_t{16}, std::size_t{17},
+               std::size_t{33}, std::size_t{127}, std::size_t{128}, std::size_t{129}, std::size_t{257});
+  const auto d = GENERATE(std::size_t{1}, std::size_t{3}, std::size_t{17});
+  const Coords x = make_coords(300 + n + d, n, d, Values::integer, 0.1);
+  const auto points = to_matrix<float, Eigen::RowMajor>(x);
+  const auto D = exact_distances<float>(x);
+  INFO("n = " << n << ", d = " << d);
+  require_equal(cairn::DensityTree(points), oracle_tree(n, D, cairn::InverseSum{}));
+  require_equal(cairn::DensityTree(points, cairn::Euclidean{}, cairn::SumInverse{}),
+                oracle_tree(n, D, cairn::SumInverse{}));
+}
+
 TEST_CASE("DensityTree: a non-Euclidean metric goes through the generic path", "[density_tree][oracle]") {
   const Coords x = make_coords(5, 200, 3, Values::real, 0.05);
   const auto points = to_matrix<double>(x);
