@@ -85,11 +85,13 @@ class PackedEuclidean {
   PackedEuclidean(std::size_t n, std::size_t d)
       : n_(n), d_(d), data_(block_count(n, density_lanes) * density_lanes * d) {}
 
+  /// Whether the target has the 16 × 16 register transpose that pack_rows uses (AVX-512, float).
+  static constexpr bool register_transpose = requires(vector_type * r) { V::transpose16(r); };
+
   /// Packs view's points, slot s holding point index[s] (or s when index is null). O(n·d).
   template <class View>
   void pack(const View& view, const std::size_t* index) {
-    if constexpr (
-        requires { requires View::strided; } && requires(vector_type * r) { V::transpose16(r); }) {
+    if constexpr (register_transpose && requires { requires View::strided; }) {
       if (view.coordinate_stride() == 1) {  // rows of contiguous coordinates: 16 × 16 transposes in registers
         pack_rows(view.data(), view.point_stride(), index);
         return;
@@ -113,11 +115,8 @@ class PackedEuclidean {
   /// pack() for points whose coordinates are contiguous (point i at data + i·point_stride): each panel is 16 rows
   /// of up to 16 coordinates loaded into registers and transposed (AVX-512 float). The same panels as the
   /// scalar loop.
-  void pack_rows(const T* data, std::ptrdiff_t point_stride, const std::size_t* index) noexcept requires
-      requires(vector_type* r) {
-    V::transpose16(r);
-  }
-  {
+  void pack_rows(const T* data, std::ptrdiff_t point_stride,
+                 const std::size_t* index) noexcept requires register_transpose {
     const std::size_t panels = block_count(n_, density_lanes);
     for (std::size_t p = 0; p < panels; ++p) {
       T* panel = data_.data() + p * density_lanes * d_;
@@ -237,8 +236,8 @@ class PackedEuclidean {
   // Float only, and (see uses_register_kernels) up to 64 coordinates: in the grid of docs/density_tree.md the
   // register kernels lost to the blocked ones in double at d ≥ 14 for large n and at d ≥ 42 for any n (fewer rows
   // per step stream the columns more often), and in float at d = 128 (−7 … −14 %).
-  static constexpr bool scan_nearest = requires(vector_type a) { V::min_bits(a, a); }
-  &&sizeof(T) == 4;
+  static constexpr bool register_ops = requires(vector_type a) { V::min_bits(a, a); };
+  static constexpr bool scan_nearest = register_ops && sizeof(T) == 4;
   static constexpr std::size_t register_kernel_dimensions = 64;
   /// Whether the two register kernels (scan, accumulate) are used for this data; the blocked ones otherwise.
   [[nodiscard]] bool uses_register_kernels() const noexcept { return scan_nearest && d_ <= register_kernel_dimensions; }
