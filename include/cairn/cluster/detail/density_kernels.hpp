@@ -233,16 +233,17 @@ class PackedEuclidean {
   // registers across a whole run of panels. No square root per pair: nearest_denser_scan takes one per row
   // at the end, and rescans the row exactly when `above` has the same rounded root as the least (see there).
   using lane_index = lane_index_t<T>;
-  // Float only, and (see uses_register_kernels) up to 64 coordinates: in the grid of docs/density_tree.md the
-  // register kernels lost to the blocked ones in double at d ≥ 14 for large n and at d ≥ 42 for any n (fewer rows
-  // per step stream the columns more often), and in float at d = 128 (−7 … −14 %).
-  static constexpr bool register_ops = requires(vector_type a) { V::min_bits(a, a); };
-  static constexpr bool scan_nearest = register_ops && sizeof(T) == 4;
+  // Float only (only AVX-512's Vec<float> has the operations), and (see uses_register_kernels) up to 64
+  // coordinates: in the grid of docs/density_tree.md versions of these kernels for double lost to the blocked ones
+  // at d ≥ 14 for large n and at d ≥ 42 for any n (fewer rows per step stream the columns more often), and in
+  // float at d = 128 (−7 … −14 %).
+  static constexpr bool scan_nearest = requires(vector_type a) { V::min_bits(a, a); };
+  static_assert(!scan_nearest || vectors == 1);
   static constexpr std::size_t register_kernel_dimensions = 64;
   /// Whether the two register kernels (scan, accumulate) are used for this data; the blocked ones otherwise.
   [[nodiscard]] bool uses_register_kernels() const noexcept { return scan_nearest && d_ <= register_kernel_dimensions; }
-  /// Rows per scan step: 4 registers per row and vector (sum, least, index, above) must fit with the panel.
-  static constexpr std::size_t scan_rows = vectors == 1 ? 4 : 2;
+  /// Rows per scan step: 3 state registers per row (least, index, above) plus the sums must fit.
+  static constexpr std::size_t scan_rows = 4;
 
   /// Scans panels [p_begin, p_end) for the scan_rows rows from slot0 (a multiple of scan_rows; row slot0 + r has
   /// rank slot0 + r and takes only columns below it; rows from row_end on take none). State of row r, lane l at
@@ -300,9 +301,7 @@ class PackedEuclidean {
     const std::size_t edge_panel = slot0 / density_lanes;
     const std::size_t full_end = std::min(p_end, edge_panel);
     std::size_t p = p_begin;
-    if constexpr (vectors == 1) {  // 3 panels: 12 sums, and the registers still hold the state (3 in double spill)
-      for (; p + 3 <= full_end; p += 3) step.template operator()<false, 3>(p);
-    }
+    for (; p + 3 <= full_end; p += 3) step.template operator()<false, 3>(p);  // 12 sums beside the 12 state registers
     for (; p + 2 <= full_end; p += 2) step.template operator()<false, 2>(p);
     if (p < full_end) step.template operator()<false, 1>(p);
     if (p_begin <= edge_panel && edge_panel < p_end) step.template operator()<true, 1>(edge_panel);
@@ -350,7 +349,7 @@ class PackedEuclidean {
   // ---- the density pass's off-diagonal micro-blocks with the row lanes in registers (AVX-512) ----
   static constexpr bool accumulate_fused = scan_nearest;
   /// Rows per step: their 16 row lanes (two registers of doubles each) stay in registers across the panels.
-  static constexpr std::size_t accumulate_rows = vectors == 1 ? 8 : 4;
+  static constexpr std::size_t accumulate_rows = 8;
 
   /// For the 16 rows from row0 (all below n) against tile panels [p_begin, p_end) (global panel = panel0 + p; the
   /// last one's columns from last_columns on are padding and count nothing), in ascending p: row_lanes[r·16 + l] += c
@@ -388,15 +387,11 @@ class PackedEuclidean {
           lanes[r][v] = D::add(lanes[r][v], c);
           D::store(columns + r * L + v * W, D::add(D::load(columns + r * L + v * W), c));
         };
-        compute_rows<R, !Squared>(row0 + h, panel0 + p, [&](std::size_t r, std::size_t v, vector_type distance) {
-          if constexpr (sizeof(T) == 4) {  // 16 floats: two registers of doubles
-            typename D::type low, high;
-            V::widen(distance, low, high);
-            add(r, 0, contribution(low));
-            add(r, 1, contribution(high));
-          } else {
-            add(r, v, contribution(distance));
-          }
+        compute_rows<R, !Squared>(row0 + h, panel0 + p, [&](std::size_t r, std::size_t, vector_type distance) {
+          typename D::type low, high;  // the 16 floats as two registers of doubles
+          V::widen(distance, low, high);
+          add(r, 0, contribution(low));
+          add(r, 1, contribution(high));
         });
       };
       const std::size_t full_end = last_columns < L ? p_end - 1 : p_end;
@@ -659,6 +654,20 @@ std::vector<double> canonical_density_sums(const Source& source, std::size_t n, 
 
 // ---- the parent pass --------------------------------------------------------------------------------
 
+/// f(slot_begin, slot_end) for each row block of 128 of `rows` rows on `threads` threads, the last (largest in
+/// the parent pass's triangle) first. The blocks are independent.
+template <class F>
+void for_each_row_block(std::size_t rows, int threads, const F& f) {
+  const std::size_t blocks = block_count(rows, density_block);
+  parallel_for(
+      blocks,
+      [&](std::size_t b) {
+        const std::size_t begin = (blocks - 1 - b) * density_block;
+        f(begin, std::min(rows, begin + density_block));
+      },
+      threads);
+}
+
 /// Lane-wise best[l], index[l] = min of (best[l], index[l]) and (distance[l], candidate[l]) in the order
 /// (distance, index), for the lanes l < valid of 16 (the others are left alone). SIMD where the target has it;
 /// exact ties take the scalar rule. Partial: valid may be below 16 (the lanes from valid on are masked off).
@@ -707,93 +716,85 @@ template <std::size_t R, class Value, class Block, class RankOf, class Fused = s
 void nearest_denser_rows(std::size_t rows, const RankOf& rank_of, const Block& block, std::size_t n,
                          const std::size_t* index, int threads, std::vector<std::size_t>& parent,
                          std::vector<double>& edge, const Fused& fused = nullptr) {
-  constexpr std::size_t L = density_lanes;
-  constexpr std::size_t B = density_block;
+  static constexpr std::size_t L = density_lanes;
+  static constexpr std::size_t B = density_block;
   using lane_index = lane_index_t<Value>;
-  constexpr lane_index none = std::numeric_limits<lane_index>::max();
-  constexpr Value infinity = std::numeric_limits<Value>::infinity();
-  const std::size_t blocks = block_count(rows, B);
-
-  parallel_for(
-      blocks,
-      [&](std::size_t b) {
-        const std::size_t I = blocks - 1 - b;
-        const std::size_t slot_begin = I * B;
-        const std::size_t slot_end = std::min(rows, slot_begin + B);
-        const std::size_t groups = block_count(slot_end - slot_begin, L);
-        alignas(64) Value best[B * L];
-        alignas(64) lane_index best_index[B * L];
-        alignas(64) Value distance[L * L];
-        alignas(64) lane_index column_index[L];
-        std::fill_n(best, groups * L * L, infinity);  // the rows of the block's groups
-        std::fill_n(best_index, groups * L * L, none);
-        const std::size_t panels = block_count(rank_of(slot_end - 1), L);  // columns of rank < the highest row rank
-        for (std::size_t p = 0; p < panels; ++p) {
-          const std::size_t column0 = p * L;
-          for (std::size_t l = 0; l < L; ++l) {
-            column_index[l] = column0 + l < n ? static_cast<lane_index>(index[column0 + l]) : none;
-          }
-          for (std::size_t g = 0; g < groups; ++g) {
-            const std::size_t slot0 = slot_begin + g * L;
-            const std::size_t last = std::min(slot_end, slot0 + L) - 1;
-            if (column0 >= rank_of(last)) continue;  // no row of the group has a candidate in this panel
-            const bool edge_block = slot0 + L > slot_end || column0 + L > rank_of(slot0);
-            if constexpr (!std::is_same_v<Fused, std::nullptr_t>) {
-              for (std::size_t r0 = 0; r0 < L; r0 += R) {
-                Value* row_best = best + (slot0 + r0 - slot_begin) * L;
-                lane_index* row_best_index = best_index + (slot0 + r0 - slot_begin) * L;
-                if (!edge_block) {
-                  fused.template operator()<false>(slot0 + r0, p, column_index, row_best, row_best_index, nullptr);
-                } else {
-                  std::size_t valid[R];  // columns denser than each row (none for the rows past the block)
-                  for (std::size_t r = 0; r < R; ++r) {
-                    const std::size_t slot = slot0 + r0 + r;
-                    const std::size_t rank = slot < slot_end ? rank_of(slot) : 0;
-                    valid[r] = rank > column0 ? std::min(L, rank - column0) : 0;
-                  }
-                  fused.template operator()<true>(slot0 + r0, p, column_index, row_best, row_best_index, valid);
-                }
-              }
-              continue;
-            }
-            for (std::size_t r0 = 0; r0 < L; r0 += R) {
-              block(slot0 + r0, p, distance);
+  static constexpr lane_index none = std::numeric_limits<lane_index>::max();
+  static constexpr Value infinity = std::numeric_limits<Value>::infinity();
+  for_each_row_block(rows, threads, [&](const std::size_t slot_begin, const std::size_t slot_end) {
+    const std::size_t groups = block_count(slot_end - slot_begin, L);
+    alignas(64) Value best[B * L];
+    alignas(64) lane_index best_index[B * L];
+    alignas(64) Value distance[L * L];
+    alignas(64) lane_index column_index[L];
+    std::fill_n(best, groups * L * L, infinity);  // the rows of the block's groups
+    std::fill_n(best_index, groups * L * L, none);
+    const std::size_t panels = block_count(rank_of(slot_end - 1), L);  // columns of rank < the highest row rank
+    for (std::size_t p = 0; p < panels; ++p) {
+      const std::size_t column0 = p * L;
+      for (std::size_t l = 0; l < L; ++l) {
+        column_index[l] = column0 + l < n ? static_cast<lane_index>(index[column0 + l]) : none;
+      }
+      for (std::size_t g = 0; g < groups; ++g) {
+        const std::size_t slot0 = slot_begin + g * L;
+        const std::size_t last = std::min(slot_end, slot0 + L) - 1;
+        if (column0 >= rank_of(last)) continue;  // no row of the group has a candidate in this panel
+        const bool edge_block = slot0 + L > slot_end || column0 + L > rank_of(slot0);
+        if constexpr (!std::is_same_v<Fused, std::nullptr_t>) {
+          for (std::size_t r0 = 0; r0 < L; r0 += R) {
+            Value* row_best = best + (slot0 + r0 - slot_begin) * L;
+            lane_index* row_best_index = best_index + (slot0 + r0 - slot_begin) * L;
+            if (!edge_block) {
+              fused.template operator()<false>(slot0 + r0, p, column_index, row_best, row_best_index, nullptr);
+            } else {
+              std::size_t valid[R];  // columns denser than each row (none for the rows past the block)
               for (std::size_t r = 0; r < R; ++r) {
                 const std::size_t slot = slot0 + r0 + r;
-                if (slot >= slot_end) break;
-                Value* lane_best = best + (slot - slot_begin) * L;
-                lane_index* lane_best_index = best_index + (slot - slot_begin) * L;
-                const Value* dist = distance + r * L;
-                if (!edge_block) {
-                  update_nearest<false>(dist, column_index, lane_best, lane_best_index);
-                } else {
-                  const std::size_t rank = rank_of(slot);  // only the columns denser than this row
-                  if (rank > column0) {
-                    update_nearest<true>(dist, column_index, lane_best, lane_best_index, std::min(L, rank - column0));
-                  }
-                }
+                const std::size_t rank = slot < slot_end ? rank_of(slot) : 0;
+                valid[r] = rank > column0 ? std::min(L, rank - column0) : 0;
+              }
+              fused.template operator()<true>(slot0 + r0, p, column_index, row_best, row_best_index, valid);
+            }
+          }
+          continue;
+        }
+        for (std::size_t r0 = 0; r0 < L; r0 += R) {
+          block(slot0 + r0, p, distance);
+          for (std::size_t r = 0; r < R; ++r) {
+            const std::size_t slot = slot0 + r0 + r;
+            if (slot >= slot_end) break;
+            Value* lane_best = best + (slot - slot_begin) * L;
+            lane_index* lane_best_index = best_index + (slot - slot_begin) * L;
+            const Value* dist = distance + r * L;
+            if (!edge_block) {
+              update_nearest<false>(dist, column_index, lane_best, lane_best_index);
+            } else {
+              const std::size_t rank = rank_of(slot);  // only the columns denser than this row
+              if (rank > column0) {
+                update_nearest<true>(dist, column_index, lane_best, lane_best_index, std::min(L, rank - column0));
               }
             }
           }
         }
-        for (std::size_t slot = slot_begin; slot < slot_end; ++slot) {
-          const std::size_t rank = rank_of(slot);
-          if (rank == 0) continue;
-          const Value* lane_best = best + (slot - slot_begin) * L;
-          const lane_index* lane_best_index = best_index + (slot - slot_begin) * L;
-          Value d = lane_best[0];
-          lane_index j = lane_best_index[0];
-          for (std::size_t l = 1; l < L; ++l) {
-            if (lane_best[l] < d || (lane_best[l] == d && lane_best_index[l] < j)) {
-              d = lane_best[l];
-              j = lane_best_index[l];
-            }
-          }
-          parent[index[rank]] = static_cast<std::size_t>(j);
-          edge[index[rank]] = static_cast<double>(d);
+      }
+    }
+    for (std::size_t slot = slot_begin; slot < slot_end; ++slot) {
+      const std::size_t rank = rank_of(slot);
+      if (rank == 0) continue;
+      const Value* lane_best = best + (slot - slot_begin) * L;
+      const lane_index* lane_best_index = best_index + (slot - slot_begin) * L;
+      Value d = lane_best[0];
+      lane_index j = lane_best_index[0];
+      for (std::size_t l = 1; l < L; ++l) {
+        if (lane_best[l] < d || (lane_best[l] == d && lane_best_index[l] < j)) {
+          d = lane_best[l];
+          j = lane_best_index[l];
         }
-      },
-      threads);
+      }
+      parent[index[rank]] = static_cast<std::size_t>(j);
+      edge[index[rank]] = static_cast<double>(d);
+    }
+  });
 }
 
 /// The parent pass on squared keys (PackedEuclidean with scan_nearest; the same result as nearest_denser_rows).
@@ -810,67 +811,59 @@ void nearest_denser_scan(const PackedEuclidean<T, Squared>& source, std::size_t 
                          int threads, std::vector<std::size_t>& parent, std::vector<double>& edge) {
   using Source = PackedEuclidean<T, Squared>;
   using lane_index = typename Source::lane_index;
-  constexpr std::size_t L = density_lanes;
-  constexpr std::size_t B = density_block;
-  constexpr std::size_t R = Source::scan_rows;
-  constexpr lane_index none = std::numeric_limits<lane_index>::max();
-  constexpr T infinity = std::numeric_limits<T>::infinity();
+  static constexpr std::size_t L = density_lanes;
+  static constexpr std::size_t B = density_block;
+  static constexpr std::size_t R = Source::scan_rows;
+  static constexpr lane_index none = std::numeric_limits<lane_index>::max();
+  static constexpr T infinity = std::numeric_limits<T>::infinity();
   std::vector<lane_index> column_index(block_count(n, L) * L, none);
   for (std::size_t q = 0; q < n; ++q) column_index[q] = static_cast<lane_index>(index[q]);
   // Panels per chunk: their packed columns (16·d scalars each) take at most 256 KiB.
   const std::size_t chunk = std::max<std::size_t>(1, (std::size_t{256} << 10) / (L * source.dimension() * sizeof(T)));
-  const std::size_t blocks = block_count(n, B);
-
-  parallel_for(
-      blocks,
-      [&](std::size_t b) {
-        const std::size_t I = blocks - 1 - b;
-        const std::size_t slot_begin = I * B;
-        const std::size_t slot_end = std::min(n, slot_begin + B);
-        const std::size_t steps = block_count(slot_end - slot_begin, R);
-        alignas(64) T least[B * L];
-        alignas(64) T above[B * L];
-        alignas(64) lane_index least_index[B * L];
-        // The first chunk starts each row's state in registers; a row that no chunk scans (rank 0) is skipped below.
-        const std::size_t panels = block_count(slot_end - 1, L);  // columns of rank < the highest row rank
-        for (std::size_t c0 = 0; c0 < panels; c0 += chunk) {
-          const std::size_t c1 = std::min(panels, c0 + chunk);
-          for (std::size_t m = 0; m < steps; ++m) {
-            const std::size_t slot0 = slot_begin + m * R;
-            const std::size_t last = std::min(slot_end, slot0 + R) - 1;  // the step's highest real row
-            const std::size_t p_end = std::min(c1, block_count(last, L));
-            if (c0 >= p_end) continue;
-            const std::size_t at = m * R * L;
-            source.scan(slot0, slot_end, c0, p_end, column_index.data(), least + at, least_index + at, above + at);
-          }
-        }
-        for (std::size_t slot = std::max<std::size_t>(slot_begin, 1); slot < slot_end; ++slot) {
-          const std::size_t at = (slot - slot_begin) * L;
-          T d;
-          lane_index j;
-          const bool open = !Source::finish_scan(least + at, least_index + at, above + at, d, j);
-          if (open) {  // rare: the exact rule over the row's rounded distances
-            alignas(64) T distance[L * L];
-            const std::size_t row0 = slot / Source::rows * Source::rows;
-            d = infinity;
-            j = none;
-            for (std::size_t p = 0; p * L < slot; ++p) {
-              source.block(row0, p, distance);
-              for (std::size_t l = 0; l < L && p * L + l < slot; ++l) {
-                const T x = distance[(slot - row0) * L + l];
-                const lane_index c = column_index[p * L + l];
-                if (x < d || (x == d && c < j)) {
-                  d = x;
-                  j = c;
-                }
-              }
+  for_each_row_block(n, threads, [&](const std::size_t slot_begin, const std::size_t slot_end) {
+    const std::size_t steps = block_count(slot_end - slot_begin, R);
+    alignas(64) T least[B * L];
+    alignas(64) T above[B * L];
+    alignas(64) lane_index least_index[B * L];
+    // The first chunk starts each row's state in registers; a row that no chunk scans (rank 0) is skipped below.
+    const std::size_t panels = block_count(slot_end - 1, L);  // columns of rank < the highest row rank
+    for (std::size_t c0 = 0; c0 < panels; c0 += chunk) {
+      const std::size_t c1 = std::min(panels, c0 + chunk);
+      for (std::size_t m = 0; m < steps; ++m) {
+        const std::size_t slot0 = slot_begin + m * R;
+        const std::size_t last = std::min(slot_end, slot0 + R) - 1;  // the step's highest real row
+        const std::size_t p_end = std::min(c1, block_count(last, L));
+        if (c0 >= p_end) continue;
+        const std::size_t at = m * R * L;
+        source.scan(slot0, slot_end, c0, p_end, column_index.data(), least + at, least_index + at, above + at);
+      }
+    }
+    for (std::size_t slot = std::max<std::size_t>(slot_begin, 1); slot < slot_end; ++slot) {
+      const std::size_t at = (slot - slot_begin) * L;
+      T d;
+      lane_index j;
+      const bool open = !Source::finish_scan(least + at, least_index + at, above + at, d, j);
+      if (open) {  // rare: the exact rule over the row's rounded distances
+        alignas(64) T distance[L * L];
+        const std::size_t row0 = slot / Source::rows * Source::rows;
+        d = infinity;
+        j = none;
+        for (std::size_t p = 0; p * L < slot; ++p) {
+          source.block(row0, p, distance);
+          for (std::size_t l = 0; l < L && p * L + l < slot; ++l) {
+            const T x = distance[(slot - row0) * L + l];
+            const lane_index c = column_index[p * L + l];
+            if (x < d || (x == d && c < j)) {
+              d = x;
+              j = c;
             }
           }
-          parent[index[slot]] = static_cast<std::size_t>(j);
-          edge[index[slot]] = static_cast<double>(d);
         }
-      },
-      threads);
+      }
+      parent[index[slot]] = static_cast<std::size_t>(j);
+      edge[index[slot]] = static_cast<double>(d);
+    }
+  });
 }
 
 /// nearest_denser_rows for every point, the source in density order serving as rows and columns.

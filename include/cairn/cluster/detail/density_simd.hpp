@@ -27,10 +27,10 @@ namespace cairn::detail::simd {
 /// With width > 1 also: `mask`, less / equal (ordered), any, select(m, a, b) = m ? a : b per lane, both (and),
 /// lanes_below(k) (lanes 0 … k−1 set, 0 < k < width), and
 /// load_bits / store_bits, which move the bit patterns of unsigned integers of T's size through T registers.
-/// AVX-512 only (the squared-key parent scan and the fused density accumulation, which need 32 registers):
-/// min (of two non-NaN values), min_bits (unsigned minimum of the bit patterns), all (every lane set),
-/// reduce_min (least lane), reduce_min_bits(m, a) (least bit pattern among the lanes in m, all ones when m is
-/// empty); Vec<float>::widen (to two registers of doubles); Vec<double>::add and div.
+/// AVX-512 only, for the register kernels (float; they need 32 registers): Vec<float>::min (of two non-NaN
+/// values), min_bits (unsigned minimum of the bit patterns), reduce_min (least lane), reduce_min_bits(m, a) (least
+/// bit pattern among the lanes in m, all ones when m is empty), widen (to two registers of doubles), load_first
+/// and transpose16; all (every lane set) for both types; Vec<double>::add and div (the contributions).
 template <class T>
 struct Vec;
 
@@ -149,25 +149,9 @@ struct Vec<double> {
   static mask lanes_below(std::size_t k) noexcept { return static_cast<mask>((1u << k) - 1u); }  // 0 < k < 8
   static type load_bits(const std::uint64_t* p) noexcept { return _mm512_castsi512_pd(_mm512_loadu_si512(p)); }
   static void store_bits(std::uint64_t* p, type a) noexcept { _mm512_storeu_si512(p, _mm512_castpd_si512(a)); }
-  static type min(type a, type b) noexcept { return _mm512_maskz_min_pd(all(), a, b); }
-  static type min_bits(type a, type b) noexcept {
-    return _mm512_castsi512_pd(_mm512_maskz_min_epu64(all(), _mm512_castpd_si512(a), _mm512_castpd_si512(b)));
-  }
   static mask all() noexcept { return static_cast<mask>(0xFF); }
   static type add(type a, type b) noexcept { return _mm512_add_pd(a, b); }
   static type div(type a, type b) noexcept { return _mm512_div_pd(a, b); }
-  static double reduce_min(type a) noexcept {
-    const __m256d m4 = _mm256_min_pd(_mm512_maskz_extractf64x4_pd(0xF, a, 0), _mm512_maskz_extractf64x4_pd(0xF, a, 1));
-    const __m128d m2 = _mm_min_pd(_mm256_castpd256_pd128(m4), _mm256_extractf128_pd(m4, 1));
-    return _mm_cvtsd_f64(_mm_min_sd(m2, _mm_unpackhi_pd(m2, m2)));
-  }
-  static std::uint64_t reduce_min_bits(mask m, type a) noexcept {
-    const __m512i x = _mm512_mask_blend_epi64(m, _mm512_set1_epi64(-1), _mm512_castpd_si512(a));
-    const __m256i m4 =
-        _mm256_min_epu64(_mm512_maskz_extracti64x4_epi64(0xF, x, 0), _mm512_maskz_extracti64x4_epi64(0xF, x, 1));
-    const __m128i m2 = _mm_min_epu64(_mm256_castsi256_si128(m4), _mm256_extracti128_si256(m4, 1));
-    return static_cast<std::uint64_t>(_mm_cvtsi128_si64(_mm_min_epu64(m2, _mm_unpackhi_epi64(m2, m2))));
-  }
 };
 
 #elif defined(__AVX__)
