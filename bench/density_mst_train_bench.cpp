@@ -8,7 +8,7 @@
 #include <vector>
 
 #include <cairn/cluster/density_mst.hpp>
-#include <cairn/cluster/synthetic_scenes.hpp>
+#include <cairn/datasets/synthetic_scenes.hpp>
 #include <cairn/cluster/train.hpp>
 
 namespace {

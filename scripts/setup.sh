@@ -8,6 +8,7 @@ packages=(
   catch2                          # tests (Debian ships Catch2 v2.13)
   libbenchmark-dev                # benchmarks
   libcli11-dev nlohmann-json3-dev # the cairn command-line tool
+  ccache                          # faster rebuilds (used when present)
 )
 
 missing=()

@@ -67,6 +67,16 @@ add_test(NAME cluster.kernels_scalar COMMAND cairn_test_density_kernels_scalar -
 set_tests_properties(cluster.kernels_scalar PROPERTIES LABELS unit)
 
 add_subdirectory(headers)
+
+# The module rule of docs/architecture.md: every #include "cairn/..." in include/cairn is one its table allows.
+add_test(NAME architecture.include_rule
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${PROJECT_SOURCE_DIR}/cmake/check_includes.cmake)
+# ... and the check itself fails on a tree that breaks its table (roc including cluster).
+add_test(NAME architecture.include_rule_catches_violation
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/fixtures/include_rule_violation
+                 -P ${PROJECT_SOURCE_DIR}/cmake/check_includes.cmake)
+set_tests_properties(architecture.include_rule_catches_violation PROPERTIES
+  PASS_REGULAR_EXPRESSION "cairn/roc/contingency.hpp \\(module roc\\) includes cairn/cluster/validity.hpp")
 add_subdirectory(consumers)
 
 # Documentation examples are the real, compiled example programs.

@@ -17,6 +17,8 @@
 #include <vector>
 
 #include <cairn/cluster.hpp>
+#include <cairn/datasets.hpp>
+#include <cairn/measure.hpp>
 #include <cairn/cluster/train.hpp>
 #include <cairn/io/csv.hpp>
 

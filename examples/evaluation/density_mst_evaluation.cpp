@@ -22,6 +22,8 @@
 #include <vector>
 
 #include <cairn/cluster.hpp>
+#include <cairn/datasets.hpp>
+#include <cairn/measure.hpp>
 #include <cairn/cluster/train.hpp>
 #include <cairn/io/csv.hpp>
 
@@ -343,7 +345,7 @@ scenes built like the paper's, for both density policies, and adds the adjusted 
 that scikit-learn ships. Every number below comes from seeded runs: rerunning the script reproduces the page exactly
 (up to the timing lines).
 
-## The scenes (`include/cairn/cluster/synthetic_scenes.hpp`)
+## The scenes (`include/cairn/datasets/synthetic_scenes.hpp`)
 
 The paper's data cannot be had (80 training and 83 validation photographs of eight objects on a white table, 300
 salient points each, 42 saliency features per point). `cairn::generate_scenes` builds scenes with the same structure:
@@ -385,7 +387,7 @@ training scenes — **counts only, no labels** — with seed r and )"
       << settings.max_evaluations << R"( evaluations (Nelder–Mead with seeded restarts, see docs/density_mst.md); the
 validation scenes are then clustered with exactly those parameters. The labels are used only to score.
 
-**Per-object outcome** (`cairn::segmentation_outcomes`, `include/cairn/cluster/validity.hpp`). For a true object o with
+**Per-object outcome** (`cairn::segmentation_outcomes`, `include/cairn/measure/segmentation.hpp`). For a true object o with
 n(o) features and a cluster c holding n(o, c) of them, c is a *part* of o when n(o, c) ≥ 0.2 · n(o). Then o is
 
 - **merged** when one of its parts is also a part of another object (merging takes precedence over splitting);

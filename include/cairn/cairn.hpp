@@ -1,7 +1,8 @@
-// The umbrella header: every cairn component.
+// The umbrella header: every cairn module but the opt-in I/O (cairn/io.hpp).
 #pragma once
 
 #include "cairn/cluster.hpp"
 #include "cairn/core.hpp"
-#include "cairn/io.hpp"
+#include "cairn/datasets.hpp"
+#include "cairn/measure.hpp"
 #include "cairn/roc.hpp"

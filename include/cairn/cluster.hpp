@@ -4,6 +4,4 @@
 #include "cairn/cluster/density.hpp"
 #include "cairn/cluster/density_tree.hpp"
 #include "cairn/cluster/density_mst.hpp"
-#include "cairn/cluster/synthetic_scenes.hpp"
 #include "cairn/cluster/train.hpp"
-#include "cairn/cluster/validity.hpp"

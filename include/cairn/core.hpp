@@ -1,8 +1,9 @@
-// cairn core: feature-type concepts and adaptors, metrics, seeded randomness, errors and validation,
-// and a deterministic parallel-for. Every component builds on these.
+// cairn core: feature-type concepts and adaptors, metrics, seeded randomness, errors and validation, a
+// deterministic parallel-for, and the shared mathematics (core/math). Every other module builds on these.
 #pragma once
 
 #include "cairn/core/error.hpp"
+#include "cairn/core/math/normal.hpp"
 #include "cairn/core/metric.hpp"
 #include "cairn/core/parallel.hpp"
 #include "cairn/core/point.hpp"

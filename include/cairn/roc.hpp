@@ -1,10 +1,9 @@
-// cairn ROC/AUC tools: curves, areas, uncertainty, thresholds, zones (seed 001 part a), contingency tables and
-// normalized entropy (seed 003 eq. 11). See docs/roc.md.
+// cairn ROC/AUC tools: curves, areas, uncertainty, thresholds and zones (the obstacle-detection evaluation of the
+// inverse-perspective navigation paper). Contingency tables and entropy are in cairn/measure.hpp. See docs/roc.md.
 #pragma once
 
 #include "cairn/roc/area.hpp"
 #include "cairn/roc/bootstrap.hpp"
-#include "cairn/roc/contingency.hpp"
 #include "cairn/roc/curve.hpp"
 #include "cairn/roc/input.hpp"
 #include "cairn/roc/threshold.hpp"

@@ -11,6 +11,7 @@
 #include <Eigen/Core>
 
 #include "cairn/cluster/train.hpp"
+#include "cairn/datasets.hpp"
 #include "cairn/core/random.hpp"
 #include "support/catch.hpp"
 

@@ -46,10 +46,10 @@ TEST_CASE("delong_ci: AUC ± z·SE, clipped to [0, 1]", "[roc][delong][ci]") {
   CHECK(ci.lower == Approx(0.75 - z * std::sqrt(0.125)).epsilon(1e-13));
   CHECK(ci.upper == 1.0);
   CHECK(ci.level == 0.95);
-  CHECK(cairn::detail::normal_quantile(0.975) == Approx(z).epsilon(1e-14));
-  CHECK(cairn::detail::normal_quantile(0.5) == Approx(0.0).margin(1e-15));
-  CHECK(cairn::detail::normal_quantile(1e-10) == Approx(-6.361340902404056).epsilon(1e-12));
-  CHECK(cairn::detail::normal_quantile(0.95) == Approx(1.6448536269514715).epsilon(1e-14));
+  CHECK(cairn::normal_quantile(0.975) == Approx(z).epsilon(1e-14));
+  CHECK(cairn::normal_quantile(0.5) == Approx(0.0).margin(1e-15));
+  CHECK(cairn::normal_quantile(1e-10) == Approx(-6.361340902404056).epsilon(1e-12));
+  CHECK(cairn::normal_quantile(0.95) == Approx(1.6448536269514715).epsilon(1e-14));
 }
 
 TEST_CASE("hanley_mcneil_se: the 1982 formula", "[roc][hanley-mcneil]") {

@@ -22,8 +22,7 @@
 
 #include "cairn/cluster/density_mst.hpp"
 #include "cairn/cluster/density_tree.hpp"
-#include "cairn/cluster/synthetic_scenes.hpp"
-#include "cairn/cluster/validity.hpp"
+#include "cairn/measure/pair_counting.hpp"
 #include "cairn/core/error.hpp"
 #include "cairn/core/metric.hpp"
 #include "cairn/core/parallel.hpp"
@@ -576,17 +575,24 @@ TrainingScenes make_labelled_training_scenes(const Scenes& scenes, const std::ve
   return out;
 }
 
-/// Synthetic scenes (cairn::generate_scenes) with their object counts and labels.
-inline TrainingScenes make_training_scenes(const std::vector<SyntheticScene>& scenes,
-                                           DensityKind density = DensityKind::inverse_sum, Threads threads = {}) {
+/// A labelled scene: a point set `points` and one integer label per point in `labels` (a std::vector of
+/// std::size_t), such as the scenes of cairn::generate_scenes (cairn/datasets.hpp).
+template <class S>
+concept LabelledScene = requires(const S& scene) {
+  requires PointSet<decltype(scene.points)>;
+  { scene.labels } -> std::convertible_to<const std::vector<std::size_t>&>;
+};
+
+/// Labelled scenes with their object counts (the distinct labels of each scene) and labels.
+template <LabelledScene S>
+TrainingScenes make_training_scenes(const std::vector<S>& scenes, DensityKind density = DensityKind::inverse_sum,
+                                    Threads threads = {}) {
   std::vector<std::vector<std::size_t>> labels(scenes.size());
   for (std::size_t s = 0; s < scenes.size(); ++s) labels[s] = scenes[s].labels;
-  const auto points =
-      std::views::transform(scenes, [](const SyntheticScene& s) -> const SceneMatrix& { return s.points; });
-  TrainingScenes out = make_labelled_training_scenes(points, labels, density, Euclidean{}, threads);
-  const auto counts = object_counts(scenes);  // the catalogue objects present (= distinct labels)
-  out.expected_counts = counts;
-  return out;
+  std::vector<point_view_t<decltype(scenes.front().points)>> points;  // non-owning views of the scenes' points
+  points.reserve(scenes.size());
+  for (const S& scene : scenes) points.push_back(cairn::points(scene.points));
+  return make_labelled_training_scenes(points, labels, density, Euclidean{}, threads);
 }
 
 /// Scores one parameter set on prepared scenes: mean |clusters − expected|, scenes counted exactly, and the mean

@@ -10,11 +10,9 @@
 #include <numbers>
 #include <utility>
 
-namespace cairn {
+#include "cairn/core/detail/int128.hpp"
 
-namespace detail {
-__extension__ typedef unsigned __int128 uint128;  // GCC/Clang extension; __extension__ keeps -Wpedantic quiet
-}  // namespace detail
+namespace cairn {
 
 /// splitmix64 step: a good 64-bit mixer, used to expand seeds and to derive independent streams.
 constexpr std::uint64_t splitmix64(std::uint64_t& state) noexcept {

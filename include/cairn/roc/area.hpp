@@ -11,7 +11,7 @@
 #include "cairn/core/values.hpp"
 #include "cairn/roc/curve.hpp"
 #include "cairn/roc/input.hpp"
-#include "cairn/roc/ranking.hpp"
+#include "cairn/roc/detail/ranking.hpp"
 
 namespace cairn {
 

@@ -18,7 +18,7 @@
 #include "cairn/core/values.hpp"
 #include "cairn/roc/area.hpp"
 #include "cairn/roc/input.hpp"
-#include "cairn/roc/ranking.hpp"
+#include "cairn/roc/detail/ranking.hpp"
 #include "cairn/roc/uncertainty.hpp"
 
 namespace cairn {

@@ -7,9 +7,10 @@
 #include <type_traits>
 #include <vector>
 
+#include "cairn/core/detail/int128.hpp"
 #include "cairn/core/values.hpp"
 #include "cairn/roc/input.hpp"
-#include "cairn/roc/ranking.hpp"
+#include "cairn/roc/detail/ranking.hpp"
 
 namespace cairn {
 
@@ -61,7 +62,6 @@ bool collinear(Count ax, Count ay, Count bx, Count by, Count cx, Count cy) {
   if constexpr (std::is_same_v<Count, double>) {
     return (bx - ax) * (cy - by) == (by - ay) * (cx - bx);
   } else {
-    __extension__ typedef __int128 int128;
     const auto cross = static_cast<int128>(bx - ax) * static_cast<int128>(cy - by) -
                        static_cast<int128>(by - ay) * static_cast<int128>(cx - bx);
     return cross == 0;

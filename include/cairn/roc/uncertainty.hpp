@@ -17,12 +17,13 @@
 #include <vector>
 
 #include "cairn/core/error.hpp"
+#include "cairn/core/math/normal.hpp"
 #include "cairn/core/values.hpp"
 #include "cairn/roc/area.hpp"
 #include "cairn/roc/curve.hpp"
 #include "cairn/roc/input.hpp"
-#include "cairn/roc/radix_sort.hpp"
-#include "cairn/roc/ranking.hpp"
+#include "cairn/roc/detail/radix_sort.hpp"
+#include "cairn/roc/detail/ranking.hpp"
 
 namespace cairn {
 
@@ -54,22 +55,6 @@ struct DelongTest {
 };
 
 namespace detail {
-
-/// Standard normal CDF Φ(x), accurate in both tails (through erfc).
-inline double normal_cdf(double x) { return 0.5 * std::erfc(-x / std::numbers::sqrt2); }
-
-/// Standard normal quantile Φ⁻¹(p), p ∈ (0, 1): Abramowitz & Stegun 26.2.23 as a start, then Newton steps
-/// on the lower tail (relative error ~1e-15).
-inline double normal_quantile(double p) {
-  const double q = p < 0.5 ? p : 1.0 - p;
-  const double t = std::sqrt(-2.0 * std::log(q));
-  double x = -(t - (2.515517 + t * (0.802853 + t * 0.010328)) / (1.0 + t * (1.432788 + t * (0.189269 + t * 0.001308))));
-  for (int step = 0; step < 4; ++step) {
-    const double density = std::exp(-0.5 * x * x) / std::sqrt(2.0 * std::numbers::pi);
-    x -= (normal_cdf(x) - q) / density;
-  }
-  return p < 0.5 ? x : -x;
-}
 
 inline void check_level(std::string_view function, double level) {
   if (!(level > 0.0 && level < 1.0)) detail::throw_invalid(function, "level", level, "must be in (0, 1)");
@@ -220,7 +205,7 @@ ConfidenceInterval delong_ci(const S& scores, const L& labels, double level = 0.
   const auto ranked = detail::rank_samples("cairn::delong_ci", s.span(), l, std::span<const detail::NoWeights>{});
   detail::require_two_per_class("cairn::delong_ci", ranked.positives(), ranked.negatives());
   const DelongEstimate estimate = detail::delong_from_ranked(ranked, options.direction);
-  const double z = detail::normal_quantile(0.5 + 0.5 * level);
+  const double z = normal_quantile(0.5 + 0.5 * level);
   ConfidenceInterval ci;
   ci.estimate = estimate.auc;
   ci.lower = std::clamp(estimate.auc - z * estimate.standard_error, 0.0, 1.0);

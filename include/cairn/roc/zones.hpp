@@ -20,7 +20,7 @@
 #include "cairn/core/values.hpp"
 #include "cairn/roc/area.hpp"
 #include "cairn/roc/input.hpp"
-#include "cairn/roc/ranking.hpp"
+#include "cairn/roc/detail/ranking.hpp"
 #include "cairn/roc/threshold.hpp"
 
 namespace cairn {

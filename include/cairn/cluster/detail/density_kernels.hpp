@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "cairn/cluster/density.hpp"
-#include "cairn/cluster/detail/density_simd.hpp"
+#include "cairn/core/detail/simd.hpp"
 #include "cairn/core/parallel.hpp"
 
 namespace cairn::detail {

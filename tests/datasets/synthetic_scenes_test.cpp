@@ -1,4 +1,4 @@
-// Tests for include/cairn/cluster/synthetic_scenes.hpp: the paper-like scene generator used to train and
+// Tests for include/cairn/datasets/synthetic_scenes.hpp: the paper-like scene generator used to train and
 // evaluate the density-MST clusterer (Mundhenk et al. 2004 §2.3, §3.1).
 #include <algorithm>
 #include <cmath>
@@ -7,7 +7,7 @@
 #include <set>
 #include <vector>
 
-#include "cairn/cluster/synthetic_scenes.hpp"
+#include "cairn/datasets/synthetic_scenes.hpp"
 #include "support/catch.hpp"
 
 namespace {
@@ -35,7 +35,7 @@ double channel_mean(const std::vector<cairn::SyntheticScene>& scenes, std::size_
 
 }  // namespace
 
-TEST_CASE("generate_scenes: the paper's scene structure", "[train][scenes]") {
+TEST_CASE("generate_scenes: the paper's scene structure", "[datasets][scenes]") {
   const auto catalogue = cairn::ObjectCatalogue::paper_like();
   REQUIRE(catalogue.objects.size() == 8);
   cairn::SceneOptions options;
@@ -69,7 +69,7 @@ TEST_CASE("generate_scenes: the paper's scene structure", "[train][scenes]") {
   CHECK(cairn::object_counts(scenes)[7] == scenes[7].object_count());
 }
 
-TEST_CASE("generate_scenes is seeded: reproducible, scene-by-scene, independent of threads", "[train][scenes]") {
+TEST_CASE("generate_scenes is seeded: reproducible, scene-by-scene, independent of threads", "[datasets][scenes]") {
   const auto catalogue = cairn::ObjectCatalogue::paper_like();
   cairn::SceneOptions options;
   options.spatial = true;
@@ -89,7 +89,7 @@ TEST_CASE("generate_scenes is seeded: reproducible, scene-by-scene, independent 
   CHECK(any_difference);
 }
 
-TEST_CASE("generate_scenes: spatial coordinates balanced against the features", "[train][scenes]") {
+TEST_CASE("generate_scenes: spatial coordinates balanced against the features", "[datasets][scenes]") {
   const auto catalogue = cairn::ObjectCatalogue::paper_like();
   cairn::SceneOptions options;
   options.spatial = true;
@@ -107,7 +107,7 @@ TEST_CASE("generate_scenes: spatial coordinates balanced against the features", 
   }
 }
 
-TEST_CASE("generate_scenes: the validation condition is darker and seen from another viewpoint", "[train][scenes]") {
+TEST_CASE("generate_scenes: the validation condition is darker and seen from another viewpoint", "[datasets][scenes]") {
   const auto catalogue = cairn::ObjectCatalogue::paper_like();
   cairn::SceneOptions options;
   const auto train = cairn::generate_scenes(catalogue, 40, options, 5);
@@ -132,7 +132,7 @@ TEST_CASE("generate_scenes: the validation condition is darker and seen from ano
   CHECK(validation[0].points != train[0].points);
 }
 
-TEST_CASE("paper_like catalogue: similar objects, multi-modal objects", "[train][scenes]") {
+TEST_CASE("paper_like catalogue: similar objects, multi-modal objects", "[datasets][scenes]") {
   const auto catalogue = cairn::ObjectCatalogue::paper_like();
   const auto distance = [&](std::size_t a, std::size_t b) {
     double sum = 0.0;
@@ -150,7 +150,7 @@ TEST_CASE("paper_like catalogue: similar objects, multi-modal objects", "[train]
   }
 }
 
-TEST_CASE("generate_scenes rejects bad options", "[train][scenes]") {
+TEST_CASE("generate_scenes rejects bad options", "[datasets][scenes]") {
   const auto catalogue = cairn::ObjectCatalogue::paper_like();
   cairn::SceneOptions options;
   options.object_count_weights = {};

@@ -1,5 +1,6 @@
-// Contingency tables of true against predicted labels (cairn::contingency_table, any number of classes) as the
-// ROC tools use them, and normalized entropy (seed 003 eq. 11).
+// Contingency tables of true against predicted labels (cairn::contingency_table, any number of classes) and
+// normalized entropy (Rituerto et al. 2016, eq. 11).
+#include <cairn/measure.hpp>
 #include <cairn/roc.hpp>
 
 #include <cmath>
@@ -9,7 +10,7 @@
 #include "support/catch.hpp"
 #include "support/messages.hpp"
 
-TEST_CASE("contingency_table: three true classes against two predicted", "[roc][contingency]") {
+TEST_CASE("contingency_table: three true classes against two predicted", "[measure][contingency]") {
   const std::vector<int> truth{2, 0, 1, 1, 2, 0, 2};
   const std::vector<int> predicted{8, 7, 7, 8, 8, 7, 7};
   const auto table = cairn::contingency_table(truth, predicted);
@@ -26,7 +27,7 @@ TEST_CASE("contingency_table: three true classes against two predicted", "[roc][
   CHECK(table.total == 7);
 }
 
-TEST_CASE("contingency_table: the confusion matrix of a threshold", "[roc][contingency]") {
+TEST_CASE("contingency_table: the confusion matrix of a threshold", "[measure][contingency]") {
   const std::vector<double> scores{0.1, 0.4, 0.35, 0.8};
   const std::vector<int> labels{0, 0, 1, 1};
   std::vector<int> predicted;
@@ -39,7 +40,7 @@ TEST_CASE("contingency_table: the confusion matrix of a threshold", "[roc][conti
   CHECK(static_cast<double>(table.count(1, 0)) == c.false_negatives);
 }
 
-TEST_CASE("normalized_entropy: uniform, concentrated, hand-computed", "[roc][entropy]") {
+TEST_CASE("normalized_entropy: uniform, concentrated, hand-computed", "[measure][entropy]") {
   CHECK(cairn::normalized_entropy(std::vector<int>{5, 5, 5, 5}) == Approx(1.0).epsilon(1e-15));
   CHECK(cairn::normalized_entropy(std::vector<int>{0, 9, 0}) == 0.0);
   CHECK(cairn::normalized_entropy(std::vector<int>{3}) == 0.0);
@@ -57,7 +58,7 @@ TEST_CASE("normalized_entropy: uniform, concentrated, hand-computed", "[roc][ent
   CHECK(rows[0] == Approx(cairn::normalized_entropy(std::vector<int>{2, 1, 1})).epsilon(1e-15));
 }
 
-TEST_CASE("normalized_entropy: bad input is rejected with the argument named", "[roc][entropy][bad-input]") {
+TEST_CASE("normalized_entropy: bad input is rejected with the argument named", "[measure][entropy][bad-input]") {
   const auto message = [](auto&& f) { return cairn::testing::invalid_input_message(f); };
   CHECK(message([] {
           (void)cairn::normalized_entropy(std::vector<int>{1, -2});

@@ -17,7 +17,7 @@
 #include <vector>
 
 #include "cairn/roc/input.hpp"
-#include "cairn/roc/radix_sort.hpp"
+#include "cairn/roc/detail/radix_sort.hpp"
 
 namespace cairn::detail {
 

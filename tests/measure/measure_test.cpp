@@ -1,6 +1,6 @@
-// Tests for include/cairn/cluster/validity.hpp: contingency table, pair counts, Rand and adjusted Rand index
-// (hand-computed values and scikit-learn's adjusted_rand_score via scripts/fixtures/ari_sklearn.py), and the
-// segmentation outcomes of Mundhenk et al. 2004 §3.1.
+// Tests for include/cairn/measure/ (contingency.hpp, pair_counting.hpp, segmentation.hpp): contingency table, pair
+// counts, Rand and adjusted Rand index (hand-computed values and scikit-learn's adjusted_rand_score via
+// scripts/fixtures/ari_sklearn.py), and the segmentation outcomes of Mundhenk et al. 2004 §3.1.
 #include <cstdint>
 #include <fstream>
 #include <sstream>
@@ -9,7 +9,7 @@
 
 #include <Eigen/Core>
 
-#include "cairn/cluster/validity.hpp"
+#include "cairn/measure.hpp"
 #include "cairn/core/random.hpp"
 #include "support/catch.hpp"
 

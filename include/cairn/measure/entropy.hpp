@@ -1,6 +1,5 @@
-// Normalized entropy (−Σ fᵢ log₂ fᵢ) / log₂ n of a distribution over n categories (seed 003, eq. 11), of counts and
-// of each row of a contingency table of true against predicted labels. The table itself is cairn's one
-// ContingencyTable (any number of integer classes, sparse), shared with the cluster-validity indices.
+// Normalized entropy (−Σ fᵢ log₂ fᵢ) / log₂ n of a distribution over n categories (Rituerto et al. 2016, eq. 11),
+// of counts and of each row of a contingency table of true against predicted labels.
 #pragma once
 
 #include <cmath>
@@ -10,9 +9,9 @@
 #include <string_view>
 #include <vector>
 
-#include "cairn/cluster/validity.hpp"
 #include "cairn/core/error.hpp"
 #include "cairn/core/values.hpp"
+#include "cairn/measure/contingency.hpp"
 
 namespace cairn {
 
@@ -42,9 +41,9 @@ double normalized_entropy(const V& counts) {
   return entropy / std::log2(static_cast<double>(c.size()));
 }
 
-/// Normalized entropy of every row of `table` over its columns (seed 003: how one object's features spread over
-/// the n classes or words, n = table.columns()). Rows are the labels that occur, so none is empty.
-/// O(cells + rows).
+/// Normalized entropy of every row of `table` over its columns (Rituerto et al. 2016: how one object's features spread
+/// over the n classes or words, n = table.columns()). Rows are the labels that occur, so none is empty. O(cells +
+/// rows).
 inline std::vector<double> row_normalized_entropy(const ContingencyTable& table) {
   std::vector<double> entropy(table.rows(), 0.0);
   const std::size_t n = table.columns();

@@ -1,0 +1,5 @@
+// cairn datasets: generators of synthetic data for tests, benchmarks and training (scenes of objects, as in the
+// evaluation of Mundhenk et al. 2004).
+#pragma once
+
+#include "cairn/datasets/synthetic_scenes.hpp"
