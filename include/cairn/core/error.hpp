@@ -48,21 +48,38 @@ std::string format_value(const T& value) {
   return out.str();
 }
 
-/// Throws invalid_input with the message "<function>: <argument> = <value>: <problem>".
+}  // namespace detail
+
+/// Throws invalid_input with the message "<function>: <argument> = <value>: <problem>", the value formatted
+/// as in every cairn message (floating point at full precision, "nan" and "inf" spelled out). For code that
+/// validates its own input in cairn's style (the `cairn` tool does).
 template <class T>
-[[noreturn]] void throw_invalid(std::string_view function, std::string_view argument, const T& value,
-                                std::string_view problem) {
+[[noreturn]] void throw_invalid_input(std::string_view function, std::string_view argument, const T& value,
+                                      std::string_view problem) {
   std::string message;
-  message.append(function).append(": ").append(argument).append(" = ").append(format_value(value));
+  message.append(function).append(": ").append(argument).append(" = ").append(detail::format_value(value));
   message.append(": ").append(problem);
   throw invalid_input(std::string(function), std::string(argument), message);
 }
 
 /// Throws invalid_input with the message "<function>: <argument>: <problem>" (no single value to quote).
-[[noreturn]] inline void throw_invalid(std::string_view function, std::string_view argument, std::string_view problem) {
+[[noreturn]] inline void throw_invalid_input(std::string_view function, std::string_view argument,
+                                             std::string_view problem) {
   std::string message;
   message.append(function).append(": ").append(argument).append(": ").append(problem);
   throw invalid_input(std::string(function), std::string(argument), message);
+}
+
+namespace detail {
+
+template <class T>
+[[noreturn]] void throw_invalid(std::string_view function, std::string_view argument, const T& value,
+                                std::string_view problem) {
+  throw_invalid_input(function, argument, value, problem);
+}
+
+[[noreturn]] inline void throw_invalid(std::string_view function, std::string_view argument, std::string_view problem) {
+  throw_invalid_input(function, argument, problem);
 }
 
 /// Throws unless `condition` holds.
