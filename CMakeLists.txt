@@ -13,7 +13,6 @@ option(CAIRN_BUILD_TESTS "Build the cairn test suite" ${CAIRN_MASTER_PROJECT})
 option(CAIRN_BUILD_BENCHMARKS "Build the cairn benchmarks" ${CAIRN_MASTER_PROJECT})
 option(CAIRN_BUILD_EXAMPLES "Build the examples and the cairn command-line tool" ${CAIRN_MASTER_PROJECT})
 option(CAIRN_INSTALL "Generate the install target" ${CAIRN_MASTER_PROJECT})
-option(CAIRN_USE_OPENMP "Use OpenMP for cairn's parallel-for when it is found" ON)
 option(CAIRN_NATIVE "Compile benchmarks and examples with -march=native" OFF)
 
 include(GNUInstallDirs)
@@ -27,16 +26,12 @@ target_include_directories(cairn INTERFACE
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(cairn INTERFACE Eigen3::Eigen)
 
-set(CAIRN_WITH_OPENMP OFF)
-if(CAIRN_USE_OPENMP)
-  find_package(OpenMP COMPONENTS CXX)
-  if(OpenMP_CXX_FOUND)
-    target_link_libraries(cairn INTERFACE OpenMP::OpenMP_CXX)
-    target_compile_definitions(cairn INTERFACE CAIRN_HAS_OPENMP=1)
-    set(CAIRN_WITH_OPENMP ON)
-  endif()
+# cairn's parallel loops run on its own thread pool (include/cairn/core/detail/thread_pool.hpp): std::thread only.
+find_package(Threads REQUIRED)
+target_link_libraries(cairn INTERFACE Threads::Threads)
+if(DEFINED CAIRN_USE_OPENMP)
+  message(STATUS "cairn: CAIRN_USE_OPENMP is ignored; cairn no longer uses OpenMP")
 endif()
-message(STATUS "cairn ${PROJECT_VERSION}: OpenMP ${CAIRN_WITH_OPENMP}")
 
 # Warning flags for cairn's own targets only (never on the INTERFACE target).
 add_library(cairn_warnings INTERFACE)

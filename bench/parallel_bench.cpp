@@ -4,7 +4,8 @@
 //   parallel/empty/openmp    the same loop as `#pragma omp parallel for schedule(dynamic, 1) num_threads(2)`
 //                            (only when this benchmark is built with OpenMP)
 //   parallel/empty/spawn     the same loop on a std::thread started and joined per call
-//   parallel/spin/*          the same three with 2 blocks of ~20 µs of arithmetic each: does a small call gain?
+//   parallel/*/one_thread    the reference: the same 2 blocks with threads = 1 (no pool)
+//   parallel/spin/*          the same with 2 blocks of ~20 µs of arithmetic each: does a small call gain?
 //   parallel/density_tree    the density tree of n = 4096 uniform points, d = 16, float, 1 and 2 threads
 //   parallel/scene           the bundled 300-point, 14-dimensional scene (examples/data/scene_3.csv), float,
 //                            1 and 2 threads (the tree may stay on one thread at this size whatever is asked)
@@ -46,6 +47,11 @@ struct SpinBody {
 template <class Body>
 void BM_pool(benchmark::State& state) {
   for (auto _ : state) cairn::parallel_for(2, Body{}, 2);
+}
+
+template <class Body>
+void BM_one_thread(benchmark::State& state) {
+  for (auto _ : state) cairn::parallel_for(2, Body{}, 1);
 }
 
 #if defined(CAIRN_BENCH_OPENMP)
@@ -104,6 +110,8 @@ BENCHMARK(BM_pool<EmptyBody>)->Name("parallel/empty/pool")->UseRealTime();
 BENCHMARK(BM_openmp<EmptyBody>)->Name("parallel/empty/openmp")->UseRealTime();
 #endif
 BENCHMARK(BM_spawn<EmptyBody>)->Name("parallel/empty/spawn")->UseRealTime();
+BENCHMARK(BM_one_thread<EmptyBody>)->Name("parallel/empty/one_thread")->UseRealTime();
+BENCHMARK(BM_one_thread<SpinBody>)->Name("parallel/spin/one_thread")->UseRealTime()->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_pool<SpinBody>)->Name("parallel/spin/pool")->UseRealTime()->Unit(benchmark::kMicrosecond);
 #if defined(CAIRN_BENCH_OPENMP)
 BENCHMARK(BM_openmp<SpinBody>)->Name("parallel/spin/openmp")->UseRealTime()->Unit(benchmark::kMicrosecond);
