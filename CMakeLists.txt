@@ -31,6 +31,7 @@ find_package(Threads REQUIRED)
 target_link_libraries(cairn INTERFACE Threads::Threads)
 if(DEFINED CAIRN_USE_OPENMP)
   message(STATUS "cairn: CAIRN_USE_OPENMP is ignored; cairn no longer uses OpenMP")
+  unset(CAIRN_USE_OPENMP CACHE)
 endif()
 
 # Warning flags for cairn's own targets only (never on the INTERFACE target).

@@ -4,7 +4,7 @@
 // remaining participant). Workers sleep on a condition variable while no job is posted. A job is a function
 // run(context, participant) that the caller runs as participant 0 and that up to `helpers` idle workers join as
 // participants 1, 2, …; the caller never waits for a worker to wake up, only for the workers that did join to
-// leave, so a job completes even when every worker is busy or asleep (or absent, as in a child after fork()).
+// leave, so a job completes even when every worker is busy with another job or slow to wake.
 // The pool is never destroyed: its sleeping workers end with the process, so cairn may be called from static
 // destructors and at exit.
 #pragma once
