@@ -4,6 +4,9 @@
 
 #include "cairn/core/error.hpp"
 #include "cairn/core/math/normal.hpp"
+#include "cairn/core/math/quantile.hpp"
+#include "cairn/core/math/special.hpp"
+#include "cairn/core/math/sum.hpp"
 #include "cairn/core/metric.hpp"
 #include "cairn/core/parallel.hpp"
 #include "cairn/core/point.hpp"

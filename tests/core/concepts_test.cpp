@@ -1,5 +1,9 @@
 // Compile-time acceptance and rejection of feature types by cairn's concepts, with archetype types.
 #include <cairn/core.hpp>
+// The fast-path concept and a tree, to show that packed registered structs reach the fast kernels.
+#include <cairn/cluster/density_tree.hpp>
+
+#include <cmath>
 
 #include <array>
 #include <list>
@@ -37,10 +41,24 @@ struct BadScalar {
 struct Pixel {
   unsigned char rgb[3];
 };
+// Nothing but its coordinates: registered as packed, so ranges of it are strided storage.
+struct Vec3 {
+  float x, y, z;
+};
+struct Sample2 {
+  double u, v;
+};
+// One array member and nothing else: packed through CAIRN_REGISTER_POINT_ARRAY.
+struct Feature4 {
+  std::array<float, 4> values;
+};
 }  // namespace archetype
 
 CAIRN_REGISTER_POINT(archetype::Landmark, float, x, y, z)
 CAIRN_REGISTER_POINT_ARRAY(archetype::Descriptor, values)
+CAIRN_REGISTER_PACKED_POINT(archetype::Vec3, float, x, y, z)
+CAIRN_REGISTER_PACKED_POINT(archetype::Sample2, double, u, v)
+CAIRN_REGISTER_POINT_ARRAY(archetype::Feature4, values)
 
 template <>
 struct cairn::point_traits<archetype::Pixel> {
@@ -72,6 +90,10 @@ static_assert(cairn::ContiguousPoint<Descriptor> && !cairn::PackedPoint<Descript
 static_assert(cairn::static_dimension_v<Descriptor> == 8);
 static_assert(cairn::Point<Polar> && cairn::static_dimension_v<Polar> == cairn::dynamic_dimension);
 static_assert(cairn::Point<Pixel>);
+static_assert(cairn::PackedPoint<Vec3> && cairn::static_dimension_v<Vec3> == 3);
+static_assert(cairn::PackedPoint<Sample2> && cairn::static_dimension_v<Sample2> == 2);
+static_assert(cairn::PackedPoint<Feature4> && cairn::static_dimension_v<Feature4> == 4);
+static_assert(!cairn::PackedPoint<Landmark>, "CAIRN_REGISTER_POINT alone reads members one by one");
 static_assert(cairn::Point<cairn::PointRef<float>>);
 
 static_assert(!cairn::Point<Keypoint>);
@@ -92,6 +114,12 @@ static_assert(cairn::StridedPointSet<decltype(std::declval<Eigen::MatrixXd&>() *
 static_assert(cairn::StridedPointSet<std::vector<std::array<float, 16>>>);
 static_assert(cairn::StridedPointSet<std::vector<Eigen::Vector3f>>);
 static_assert(cairn::CoordinatePointSet<std::vector<Landmark>> && !cairn::StridedPointSet<std::vector<Landmark>>);
+static_assert(cairn::StridedPointSet<std::vector<Vec3>> &&
+                  cairn::DensityTreeFastPath<std::vector<Vec3>, cairn::Euclidean>,
+              "a packed registered struct reaches the fast kernels");
+static_assert(cairn::StridedPointSet<std::array<Sample2, 5>>);
+static_assert(cairn::StridedPointSet<std::vector<Feature4>>);
+static_assert(!cairn::StridedPointSet<std::vector<Descriptor>>, "an array member with other members is not packed");
 static_assert(cairn::CoordinatePointSet<std::vector<Polar>>);
 static_assert(cairn::CoordinatePointSet<std::vector<std::vector<double>>>);
 static_assert(cairn::PointSet<std::vector<Keypoint>> && !cairn::CoordinatePointSet<std::vector<Keypoint>>,
@@ -113,6 +141,11 @@ static_assert(!cairn::MetricFor<decltype(name_distance), Landmark>);
 inline constexpr auto string_result = [](const Keypoint&, const Keypoint&) { return std::string("far"); };
 static_assert(!cairn::MetricFor<decltype(string_result), Keypoint>, "a metric must return a number");
 
+// ---- the entry-point check (its failures are pinned by tests/compile_fail) -------------------------------
+static_assert(cairn::detail::check_point_set<Eigen::MatrixXd, cairn::Euclidean>());
+static_assert(cairn::detail::check_point_set<std::vector<Landmark>, cairn::L1>());
+static_assert(cairn::detail::check_point_set<std::vector<Keypoint>, decltype(name_distance)>());
+
 // ---- 1-D values ----------------------------------------------------------------------------------
 static_assert(cairn::ValueSequence<std::vector<float>>);
 static_assert(cairn::ValueSequence<std::array<double, 3>>);
@@ -132,6 +165,26 @@ TEST_CASE("registered and adapted points expose their coordinates", "[core][conc
   CHECK(cairn::coordinate(p, 1) == 0.25);
   const Pixel px{{10, 20, 30}};
   CHECK(cairn::coordinate(px, 1) == 20);
+}
+
+TEST_CASE("a packed registered struct gives the tree of the same points in an Eigen matrix", "[core][concepts]") {
+  std::vector<Vec3> points;
+  Eigen::MatrixXf matrix(40, 3);
+  for (int i = 0; i < 40; ++i) {
+    const Vec3 p{std::sin(0.7f * static_cast<float>(i)), std::cos(1.3f * static_cast<float>(i)),
+                 static_cast<float>(i % 7) * 0.25f};
+    points.push_back(p);
+    matrix.row(i) << p.x, p.y, p.z;
+  }
+  const auto view = cairn::points(points);
+  CHECK(view.data() == &points[0].x);
+  CHECK(view.point_stride() == 3);
+  CHECK(view.coordinate(5, 1) == points[5].y);
+  const cairn::DensityTree from_structs(points);
+  const cairn::DensityTree from_matrix(matrix);
+  CHECK(from_structs.parent == from_matrix.parent);
+  CHECK(from_structs.density == from_matrix.density);
+  CHECK(from_structs.edge_length == from_matrix.edge_length);
 }
 
 TEST_CASE("views of Eigen storage do not copy; expressions are evaluated", "[core][concepts]") {

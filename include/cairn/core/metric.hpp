@@ -1,5 +1,6 @@
 // Metrics as function objects over cairn points: Euclidean, squared Euclidean, L1, cosine, and Hamming on
 // bit-packed 64-bit words. Any callable double(const P&, const P&) is a metric too (stateful allowed).
+// detail::check_point_set is the compile-time check of a (point set, metric) pair at an algorithm's entry.
 #pragma once
 
 #include <algorithm>
@@ -12,6 +13,7 @@
 
 #include "cairn/core/error.hpp"
 #include "cairn/core/point.hpp"
+#include "cairn/core/point_set.hpp"
 
 namespace cairn {
 
@@ -120,5 +122,54 @@ struct Hamming {
     return count;
   }
 };
+
+// ---- compile-time check at an algorithm's entry -------------------------------------------------------
+
+namespace detail {
+
+template <class...>
+inline constexpr bool always_false = false;
+
+/// The one compile-time check of an algorithm's (points, metric) arguments. True when S is a cairn::PointSet whose
+/// point type the metric can measure; otherwise exactly one static_assert fails, and its message names the missing
+/// requirement (the compiler's "required from" note names S and Metric):
+///   - S is not a point set at all;
+///   - the points are not cairn points (no point_traits) and the metric is not callable on them — the usual case
+///     being a user type passed with the default cairn::Euclidean;
+///   - the points are cairn points but the metric is not callable as double(const P&, const P&).
+/// An entry point uses it so that nothing else is instantiated after a failure, which keeps the diagnostic to
+/// that one message:
+///   template <class S, class Metric = Euclidean>
+///   Result algorithm(const S& points, Metric metric = {}) {
+///     if constexpr (detail::check_point_set<S, Metric>()) { …the algorithm… }
+///   }
+/// (an entry point constrained by `requires` instead reports "no matching function" with every candidate listed).
+/// constexpr, no run-time cost.
+template <class S, class Metric>
+constexpr bool check_point_set() {
+  if constexpr (!PointSet<S>) {
+    static_assert(always_false<S, Metric>,
+                  "cairn: the points argument is not a cairn point set. Pass an Eigen matrix or expression (one "
+                  "point per row), a random-access sized range of points (std::vector<P>, std::span<const P>, ...), "
+                  "or a cairn point view (cairn::StridedPoints, ...)");
+    return false;
+  } else if constexpr (MetricFor<Metric, point_set_point_t<S>>) {
+    return true;
+  } else if constexpr (!Point<point_set_point_t<S>>) {
+    static_assert(always_false<S, Metric>,
+                  "cairn: the point type is not a cairn point, and the metric cannot measure it. Either make it a "
+                  "point (CAIRN_REGISTER_POINT, CAIRN_REGISTER_PACKED_POINT, CAIRN_REGISTER_POINT_ARRAY, a "
+                  "cairn::point_traits specialisation, or cairn_dimension/cairn_coordinate found by ADL; see "
+                  "docs/concepts.md), or pass a metric callable as double(const P&, const P&) on it");
+    return false;
+  } else {
+    static_assert(always_false<S, Metric>,
+                  "cairn: the metric cannot measure these points. A metric must be copy-constructible and callable "
+                  "on two points of the set as double(const P&, const P&)");
+    return false;
+  }
+}
+
+}  // namespace detail
 
 }  // namespace cairn

@@ -4,7 +4,7 @@
 
 #include <array>
 #include <concepts>
-#include <cstddef>
+#include <cstddef>  // offsetof, used by CAIRN_REGISTER_PACKED_POINT
 #include <limits>
 #include <type_traits>
 #include <vector>
@@ -186,11 +186,25 @@ struct point_traits<P> {
                        CAIRN_DETAIL_FE_4, CAIRN_DETAIL_FE_3, CAIRN_DETAIL_FE_2, CAIRN_DETAIL_FE_1, unused)      \
   (M, T, __VA_ARGS__)
 #define CAIRN_DETAIL_MEMBER_POINTER(T, field) &T::field
+#define CAIRN_DETAIL_MEMBER_OFFSET(T, field) offsetof(T, field)
+
+namespace cairn::detail {
+/// True when offsets[k] == k · size for every k: members laid out one after another without padding.
+template <std::size_t N>
+consteval bool offsets_contiguous(const std::size_t (&offsets)[N], std::size_t size) {
+  for (std::size_t k = 0; k < N; ++k) {
+    if (offsets[k] != k * size) return false;
+  }
+  return true;
+}
+}  // namespace cairn::detail
 
 /// Registers a struct whose coordinates are named scalar members (1 to 8 of them), in order:
 ///   struct Landmark { float x, y, z; int id; };
 ///   CAIRN_REGISTER_POINT(Landmark, float, x, y, z)
-/// Use at global namespace scope.
+/// Use at global namespace scope. The coordinates are read member by member, so algorithms take their generic
+/// path on such points; when the struct is nothing but its coordinates, CAIRN_REGISTER_PACKED_POINT gives the
+/// same point with strided storage (the fast kernels).
 #define CAIRN_REGISTER_POINT(Type, Scalar, ...)                                         \
   template <>                                                                           \
   struct cairn::point_traits<Type> {                                                    \
@@ -204,12 +218,50 @@ struct point_traits<P> {
 /// Registers a struct whose coordinates are one array member (C array or std::array):
 ///   struct Descriptor { std::array<float, 64> values; float angle; };
 ///   CAIRN_REGISTER_POINT_ARRAY(Descriptor, values)
-/// Use at global namespace scope.
+/// Use at global namespace scope. The point is contiguous (point_traits::data); when the array is the struct's
+/// only content (standard-layout, sizeof(Type) == sizeof(member)) it is also packed, so contiguous ranges of it
+/// take the fast kernels. With other members, as Descriptor's angle, it takes the generic path.
 #define CAIRN_REGISTER_POINT_ARRAY(Type, member)                                                          \
   template <>                                                                                             \
   struct cairn::point_traits<Type> {                                                                      \
     using scalar = std::remove_cvref_t<decltype(std::declval<const Type&>().member[0])>;                  \
     static constexpr std::size_t dimension = sizeof(std::declval<const Type&>().member) / sizeof(scalar); \
+    static constexpr bool packed =                                                                        \
+        std::is_standard_layout_v<Type> && sizeof(Type) == sizeof(std::declval<const Type&>().member);    \
     static constexpr scalar get(const Type& p, std::size_t k) { return p.member[k]; }                     \
     static constexpr const scalar* data(const Type& p) { return &p.member[0]; }                           \
+  };
+
+/// Registers a struct that is nothing but its coordinates — 1 to 8 members of one scalar type, declared in this
+/// order, with no other data members — as a packed point:
+///   struct Vec3 { float x, y, z; };
+///   CAIRN_REGISTER_PACKED_POINT(Vec3, float, x, y, z)
+/// The point is the same as with CAIRN_REGISTER_POINT, and also a cairn::PackedPoint: a contiguous range of it
+/// (std::vector<Vec3>, std::span<const Vec3>, a C array) is strided storage, an n × d row-major block, so algorithms
+/// take their fast kernels on it (cairn::DensityTreeFastPath holds for float and double coordinates). Checked at
+/// compile time, each with its own static_assert: the type is standard-layout, member k sits at offset
+/// k · sizeof(Scalar) (so the list names every member, in declaration order, with no padding), and
+/// sizeof(Type) is exactly dimension · sizeof(Scalar) (no other members, no tail padding).
+/// Use at global namespace scope.
+#define CAIRN_REGISTER_PACKED_POINT(Type, Scalar, ...)                                                               \
+  template <>                                                                                                        \
+  struct cairn::point_traits<Type> {                                                                                 \
+    using scalar = Scalar;                                                                                           \
+    static constexpr Scalar Type::*members[] = {                                                                     \
+        CAIRN_DETAIL_FOR_EACH(CAIRN_DETAIL_MEMBER_POINTER, Type, __VA_ARGS__)};                                      \
+    static constexpr std::size_t dimension = sizeof(members) / sizeof(members[0]);                                   \
+    static constexpr bool packed = true;                                                                             \
+    static_assert(std::is_standard_layout_v<Type>,                                                                   \
+                  "CAIRN_REGISTER_PACKED_POINT: the type must be standard-layout (no virtual functions or virtual "  \
+                  "bases, every data member with the same access)");                                                 \
+    static constexpr std::size_t offsets[] = {CAIRN_DETAIL_FOR_EACH(CAIRN_DETAIL_MEMBER_OFFSET, Type, __VA_ARGS__)}; \
+    static_assert(::cairn::detail::offsets_contiguous(offsets, sizeof(Scalar)),                                      \
+                  "CAIRN_REGISTER_PACKED_POINT: the members must be listed in declaration order and be contiguous "  \
+                  "(member k at offset k * sizeof(Scalar)); for other layouts use CAIRN_REGISTER_POINT");            \
+    static_assert(sizeof(Type) == dimension * sizeof(Scalar),                                                        \
+                  "CAIRN_REGISTER_PACKED_POINT: the type must hold nothing but the listed coordinates "              \
+                  "(sizeof(Type) == number of members * sizeof(Scalar)); for a type with other members use "         \
+                  "CAIRN_REGISTER_POINT");                                                                           \
+    static constexpr Scalar get(const Type& p, std::size_t k) { return p.*members[k]; }                              \
+    static constexpr const Scalar* data(const Type& p) { return &(p.*members[0]); }                                  \
   };
