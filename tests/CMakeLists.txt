@@ -25,7 +25,8 @@ file(GLOB CAIRN_TEST_DIRS LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURREN
 foreach(dir ${CAIRN_TEST_DIRS})
   get_filename_component(component ${dir} NAME)
   if(NOT IS_DIRECTORY ${dir} OR component STREQUAL "support" OR component STREQUAL "consumers"
-     OR component STREQUAL "headers" OR component STREQUAL "fixtures" OR component STREQUAL "cli_support")
+     OR component STREQUAL "headers" OR component STREQUAL "fixtures" OR component STREQUAL "cli_support"
+     OR component STREQUAL "compile_fail")
     continue()
   endif()
   file(GLOB sources CONFIGURE_DEPENDS ${dir}/*.cpp)
@@ -78,6 +79,23 @@ add_test(NAME architecture.include_rule_catches_violation
 set_tests_properties(architecture.include_rule_catches_violation PROPERTIES
   PASS_REGULAR_EXPRESSION "cairn/roc/contingency.hpp \\(module roc\\) includes cairn/cluster/validity.hpp")
 add_subdirectory(consumers)
+
+# Compile-fail tests: each tests/compile_fail/*.cpp must fail to compile with exactly one error, the message on its
+# "// EXPECT:" line, and compile when CAIRN_COMPILE_FAIL_FIXED is defined (cmake/check_compile_fail.cmake).
+get_target_property(CAIRN_EIGEN_INCLUDES Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
+set(CAIRN_COMPILE_FAIL_FLAGS -std=c++20 -I${PROJECT_SOURCE_DIR}/include)
+foreach(dir ${CAIRN_EIGEN_INCLUDES})
+  list(APPEND CAIRN_COMPILE_FAIL_FLAGS -isystem ${dir})
+endforeach()
+string(REPLACE ";" "\\;" CAIRN_COMPILE_FAIL_FLAGS_ARG "${CAIRN_COMPILE_FAIL_FLAGS}")
+file(GLOB CAIRN_COMPILE_FAIL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/compile_fail/*.cpp)
+foreach(source ${CAIRN_COMPILE_FAIL_SOURCES})
+  get_filename_component(name ${source} NAME_WE)
+  add_test(NAME compile_fail.${name}
+           COMMAND ${CMAKE_COMMAND} -DCXX=${CMAKE_CXX_COMPILER} -DSOURCE=${source} -DFLAGS=${CAIRN_COMPILE_FAIL_FLAGS_ARG}
+                   -P ${PROJECT_SOURCE_DIR}/cmake/check_compile_fail.cmake)
+  set_tests_properties(compile_fail.${name} PROPERTIES LABELS compile_fail)
+endforeach()
 
 # Documentation examples are the real, compiled example programs.
 foreach(doc docs/concepts.md)
