@@ -104,6 +104,25 @@ foreach(doc docs/concepts.md)
            COMMAND ${CMAKE_COMMAND} -DDOC=${doc} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${PROJECT_SOURCE_DIR}/cmake/check_doc_example.cmake)
 endforeach()
 
+# Every ```cpp block of docs/*.md and README.md compiles (front end only) with the project's include path, unless
+# marked <!-- fragment --> on the line before it (cmake/check_doc_blocks.cmake). Pages listed in
+# CAIRN_DOC_BLOCKS_PENDING still have illustrations that are neither marked nor complete; remove a page from the
+# list once its blocks compile or are marked.
+set(CAIRN_DOC_BLOCKS_PENDING cli density_mst density_tree roc README)
+set(CAIRN_DOC_BLOCK_FLAGS ${CAIRN_COMPILE_FAIL_FLAGS} -I${PROJECT_SOURCE_DIR}/bench -I${PROJECT_SOURCE_DIR}/examples/cli)
+string(REPLACE ";" "\\;" CAIRN_DOC_BLOCK_FLAGS_ARG "${CAIRN_DOC_BLOCK_FLAGS}")
+file(GLOB CAIRN_DOC_PAGES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/docs/*.md)
+foreach(page ${CAIRN_DOC_PAGES} ${PROJECT_SOURCE_DIR}/README.md)
+  get_filename_component(name ${page} NAME_WE)
+  if(name IN_LIST CAIRN_DOC_BLOCKS_PENDING)
+    continue()
+  endif()
+  add_test(NAME docs.${name}_blocks
+           COMMAND ${CMAKE_COMMAND} -DDOC=${page} -DCXX=${CMAKE_CXX_COMPILER} -DFLAGS=${CAIRN_DOC_BLOCK_FLAGS_ARG}
+                   -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/doc_blocks -P ${PROJECT_SOURCE_DIR}/cmake/check_doc_blocks.cmake)
+  set_tests_properties(docs.${name}_blocks PROPERTIES LABELS docs)
+endforeach()
+
 # The command-line tool end to end (exit codes, one-line errors, outputs).
 if(CAIRN_BUILD_EXAMPLES)
   add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:cairn_cli>
