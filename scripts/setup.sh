@@ -4,6 +4,7 @@ set -euo pipefail
 
 packages=(
   g++ cmake make git pkg-config   # toolchain
+  clang                           # the second compiler scripts/test.sh builds and tests with
   libeigen3-dev                   # the library's one dependency
   catch2                          # tests (Debian ships Catch2 v2.13)
   libbenchmark-dev                # benchmarks

@@ -1,10 +1,25 @@
 #!/usr/bin/env bash
-# The whole test suite: set up, configure the default preset (Debug), build, run every test through CTest.
+# The whole test suite: set up, configure the default preset (Debug, GCC or the system's c++), build, run every test
+# through CTest; then, when clang++ is installed, the same suite again built by Clang (the `clang` preset, into
+# build/clang), so that every header and test compiles with both compilers. CAIRN_SKIP_CLANG=1 skips the second build.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 # ccache, when present, makes rebuilds of an unchanged translation unit free.
 if command -v ccache >/dev/null 2>&1; then export CMAKE_CXX_COMPILER_LAUNCHER="${CMAKE_CXX_COMPILER_LAUNCHER:-ccache}"; fi
+jobs="${CAIRN_JOBS:-2}"
+start=$SECONDS
 cmake --preset default
-cmake --build --preset default --parallel "${CAIRN_JOBS:-2}"
-ctest --preset default --parallel "${CAIRN_JOBS:-2}"
+cmake --build --preset default --parallel "$jobs"
+ctest --preset default --parallel "$jobs"
+echo "test.sh: default build and tests in $((SECONDS - start)) s"
+
+if [ "${CAIRN_SKIP_CLANG:-0}" != "1" ] && command -v clang++ >/dev/null 2>&1; then
+  start=$SECONDS
+  cmake --preset clang
+  cmake --build --preset clang --parallel "$jobs"
+  ctest --preset clang --parallel "$jobs"
+  echo "test.sh: clang build and tests in $((SECONDS - start)) s"
+else
+  echo "test.sh: clang++ not found (or CAIRN_SKIP_CLANG=1): the Clang build is skipped"
+fi

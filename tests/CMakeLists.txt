@@ -13,7 +13,7 @@ endif()
 add_library(cairn_test_support STATIC support/main.cpp)
 # GCC 12 reports a false -Wmaybe-uninitialized inside libstdc++'s <regex> (used by Catch2's main) under
 # the sanitizers at -O2; the warning is in the standard library, not in cairn.
-set_source_files_properties(support/main.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+set_source_files_properties(support/main.cpp PROPERTIES COMPILE_OPTIONS $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
 target_include_directories(cairn_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cairn_test_support PUBLIC cairn::cairn cairn_warnings ${CAIRN_CATCH_MAIN})
 if(CAIRN_CATCH_V3)
