@@ -13,7 +13,7 @@ endif()
 add_library(cairn_test_support STATIC support/main.cpp)
 # GCC 12 reports a false -Wmaybe-uninitialized inside libstdc++'s <regex> (used by Catch2's main) under
 # the sanitizers at -O2; the warning is in the standard library, not in cairn.
-set_source_files_properties(support/main.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+set_source_files_properties(support/main.cpp PROPERTIES COMPILE_OPTIONS $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
 target_include_directories(cairn_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cairn_test_support PUBLIC cairn::cairn cairn_warnings ${CAIRN_CATCH_MAIN})
 if(CAIRN_CATCH_V3)
@@ -25,7 +25,8 @@ file(GLOB CAIRN_TEST_DIRS LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURREN
 foreach(dir ${CAIRN_TEST_DIRS})
   get_filename_component(component ${dir} NAME)
   if(NOT IS_DIRECTORY ${dir} OR component STREQUAL "support" OR component STREQUAL "consumers"
-     OR component STREQUAL "headers" OR component STREQUAL "fixtures" OR component STREQUAL "cli_support")
+     OR component STREQUAL "headers" OR component STREQUAL "fixtures" OR component STREQUAL "cli_support"
+     OR component STREQUAL "compile_fail")
     continue()
   endif()
   file(GLOB sources CONFIGURE_DEPENDS ${dir}/*.cpp)
@@ -79,11 +80,47 @@ set_tests_properties(architecture.include_rule_catches_violation PROPERTIES
   PASS_REGULAR_EXPRESSION "cairn/roc/contingency.hpp \\(module roc\\) includes cairn/cluster/validity.hpp")
 add_subdirectory(consumers)
 
+# Compile-fail tests: each tests/compile_fail/*.cpp must fail to compile with exactly one error, the message on its
+# "// EXPECT:" line, and compile when CAIRN_COMPILE_FAIL_FIXED is defined (cmake/check_compile_fail.cmake).
+get_target_property(CAIRN_EIGEN_INCLUDES Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
+set(CAIRN_COMPILE_FAIL_FLAGS -std=c++20 -I${PROJECT_SOURCE_DIR}/include)
+foreach(dir ${CAIRN_EIGEN_INCLUDES})
+  list(APPEND CAIRN_COMPILE_FAIL_FLAGS -isystem ${dir})
+endforeach()
+string(REPLACE ";" "\\;" CAIRN_COMPILE_FAIL_FLAGS_ARG "${CAIRN_COMPILE_FAIL_FLAGS}")
+file(GLOB CAIRN_COMPILE_FAIL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/compile_fail/*.cpp)
+foreach(source ${CAIRN_COMPILE_FAIL_SOURCES})
+  get_filename_component(name ${source} NAME_WE)
+  add_test(NAME compile_fail.${name}
+           COMMAND ${CMAKE_COMMAND} -DCXX=${CMAKE_CXX_COMPILER} -DSOURCE=${source} -DFLAGS=${CAIRN_COMPILE_FAIL_FLAGS_ARG}
+                   -P ${PROJECT_SOURCE_DIR}/cmake/check_compile_fail.cmake)
+  set_tests_properties(compile_fail.${name} PROPERTIES LABELS compile_fail)
+endforeach()
+
 # Documentation examples are the real, compiled example programs.
 foreach(doc docs/concepts.md)
   get_filename_component(name ${doc} NAME_WE)
   add_test(NAME docs.${name}_example
            COMMAND ${CMAKE_COMMAND} -DDOC=${doc} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${PROJECT_SOURCE_DIR}/cmake/check_doc_example.cmake)
+endforeach()
+
+# Every ```cpp block of docs/*.md and README.md compiles (front end only) with the project's include path, unless
+# marked <!-- fragment --> on the line before it (cmake/check_doc_blocks.cmake). Pages listed in
+# CAIRN_DOC_BLOCKS_PENDING still have illustrations that are neither marked nor complete; remove a page from the
+# list once its blocks compile or are marked.
+set(CAIRN_DOC_BLOCKS_PENDING cli density_mst density_tree roc README)
+set(CAIRN_DOC_BLOCK_FLAGS ${CAIRN_COMPILE_FAIL_FLAGS} -I${PROJECT_SOURCE_DIR}/bench -I${PROJECT_SOURCE_DIR}/examples/cli)
+string(REPLACE ";" "\\;" CAIRN_DOC_BLOCK_FLAGS_ARG "${CAIRN_DOC_BLOCK_FLAGS}")
+file(GLOB CAIRN_DOC_PAGES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/docs/*.md)
+foreach(page ${CAIRN_DOC_PAGES} ${PROJECT_SOURCE_DIR}/README.md)
+  get_filename_component(name ${page} NAME_WE)
+  if(name IN_LIST CAIRN_DOC_BLOCKS_PENDING)
+    continue()
+  endif()
+  add_test(NAME docs.${name}_blocks
+           COMMAND ${CMAKE_COMMAND} -DDOC=${page} -DCXX=${CMAKE_CXX_COMPILER} -DFLAGS=${CAIRN_DOC_BLOCK_FLAGS_ARG}
+                   -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/doc_blocks -P ${PROJECT_SOURCE_DIR}/cmake/check_doc_blocks.cmake)
+  set_tests_properties(docs.${name}_blocks PROPERTIES LABELS docs)
 endforeach()
 
 # The command-line tool end to end (exit codes, one-line errors, outputs).
