@@ -607,7 +607,10 @@ inline SvgPlot::Frame SvgPlot::layout() const {
                                                 LegendPosition::bottom_right, LegendPosition::bottom_left};
     std::size_t best = std::numeric_limits<std::size_t>::max(), total = 0;
     for (const LegendPosition p : corners) {
-      const auto [x, y] = origin(f, p);
+      // Named copies: a lambda may not capture a structured binding before C++20's P1091 (Clang < 16).
+      const auto corner = origin(f, p);
+      const double x = corner.first;
+      const double y = corner.second;
       std::size_t covered = 0, seen = 0;
       const auto count = [&](double px, double py) {
         ++seen;
