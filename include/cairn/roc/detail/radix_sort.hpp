@@ -14,9 +14,7 @@
 #include <utility>
 #include <vector>
 
-#if defined(__linux__)
-#include <sys/mman.h>
-#endif
+#include "cairn/core/detail/huge_pages.hpp"
 
 namespace cairn::detail {
 
@@ -69,20 +67,6 @@ constexpr S key_score(score_key_t<S> key) noexcept {
   }
 }
 
-/// Advises the kernel to back [data, data + bytes) with transparent huge pages (Linux, "madvise" mode) before it
-/// is first written: only the 2 MiB-aligned interior, only for ≥ 4 MiB. A hint: it changes no value, only how
-/// many first-touch page faults filling a big result costs.
-inline void advise_huge_pages([[maybe_unused]] const void* data, [[maybe_unused]] std::size_t bytes) noexcept {
-#if defined(__linux__) && defined(MADV_HUGEPAGE)
-  constexpr std::uintptr_t huge_page = std::uintptr_t{2} << 20;
-  if (bytes < (std::size_t{4} << 20)) return;
-  const auto begin = reinterpret_cast<std::uintptr_t>(data);
-  const std::uintptr_t first = (begin + huge_page - 1) & ~(huge_page - 1);
-  const std::uintptr_t last = (begin + bytes) & ~(huge_page - 1);
-  if (last > first) (void)::madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);
-#endif
-}
-
 /// A vector with room for `count` elements whose memory is advised for huge pages, still empty.
 template <class Vector>
 void reserve_huge(Vector& vector, std::size_t count) {
@@ -96,8 +80,8 @@ void reserve_huge(Vector& vector, std::size_t count) {
 template <class T>
 struct BufferAllocator {
   using value_type = T;
-  static constexpr std::size_t huge_page = std::size_t{2} << 20;
-  static constexpr std::size_t huge_threshold = std::size_t{4} << 20;
+  static constexpr std::size_t huge_page = huge_page_bytes;
+  static constexpr std::size_t huge_threshold = huge_page_min_bytes;
 
   BufferAllocator() = default;
   template <class U>
@@ -107,10 +91,7 @@ struct BufferAllocator {
     const std::size_t bytes = count * sizeof(T);
     if (bytes >= huge_threshold) {
       void* block = ::operator new (bytes, std::align_val_t{huge_page});
-#if defined(__linux__) && defined(MADV_HUGEPAGE)
-      // Advice only: failure changes nothing but speed. The tail short of a whole huge page stays small pages.
-      (void)::madvise(block, bytes / huge_page * huge_page, MADV_HUGEPAGE);
-#endif
+      advise_huge_pages(block, bytes);  // the block is aligned: every whole huge page of it
       return static_cast<T*>(block);
     }
     return static_cast<T*>(::operator new(bytes));
