@@ -1,6 +1,7 @@
-// `cairn roc` and `cairn roc compare`: ROC/AUC analysis of a score column against a label column (seed 001 §6.1,
-// Table 1: AUC with its uncertainty, the cost-optimal β of FP + δ·FN, per-zone refinement), and the ROC step of
-// `cairn demo` on the bundled synthetic discrepancy data.
+// `cairn roc` and `cairn roc compare`: ROC/AUC analysis of a score column against a label column as Bonin-Font,
+// Ortiz & Oliver (2010, "A visual navigation strategy based on inverse perspective transformation", §6.1–6.2,
+// eqs. 17–18, Table 1) evaluate their obstacle classifier: AUC with its uncertainty, the cost-optimal β of
+// FP + δ·FN, per-zone refinement; and the ROC step of `cairn demo` on the bundled synthetic discrepancy data.
 #include <CLI/CLI.hpp>
 
 #include <cmath>
@@ -48,7 +49,7 @@ cairn::ScoreDirection direction_of(bool lower_is_positive) {
 }
 
 void require_option(const std::string& value, const char* command, const char* option) {
-  if (value.empty()) cairn::detail::throw_invalid(command, option, "is required");
+  if (value.empty()) cairn::throw_invalid_input(command, option, "is required");
 }
 
 /// Calls run(labels) with the label column as the library should see it: numeric 0/1 (or −1/+1) by default,
@@ -58,8 +59,8 @@ void with_labels(const std::vector<double>& labels, bool positive_given, double 
   for (std::size_t i = 0; !positive_given && i < labels.size(); ++i) {
     const double v = labels[i];
     if (v != 0.0 && v != 1.0 && v != -1.0) {
-      cairn::detail::throw_invalid("cairn roc", "--label row " + std::to_string(i + 1), v,
-                                   "labels must be 0/1 (or -1/+1); name the positive value with --positive VALUE");
+      cairn::throw_invalid_input("cairn roc", "--label row " + std::to_string(i + 1), v,
+                                 "labels must be 0/1 (or -1/+1); name the positive value with --positive VALUE");
     }
   }
   if (positive_given) {
@@ -74,8 +75,8 @@ std::vector<long long> zone_ids(const std::vector<double>& column, const std::st
   for (std::size_t i = 0; i < column.size(); ++i) {
     const double z = column[i];
     if (!(std::isfinite(z) && z == std::trunc(z) && std::fabs(z) < 9.0e15)) {
-      cairn::detail::throw_invalid("cairn roc", "--zone column \"" + name + "\" row " + std::to_string(i + 1), z,
-                                   "zone ids must be integers");
+      cairn::throw_invalid_input("cairn roc", "--zone column \"" + name + "\" row " + std::to_string(i + 1), z,
+                                 "zone ids must be integers");
     }
     ids[i] = static_cast<long long>(z);
   }
@@ -87,15 +88,14 @@ cairn::ZoneRule parse_reject(const std::string& text) {
   std::vector<std::string> parts;
   std::stringstream stream(text);
   for (std::string part; std::getline(stream, part, ':');) parts.push_back(part);
-  if (parts.size() != 3)
-    cairn::detail::throw_invalid("cairn roc", "--reject", "\"" + text + "\"", "must be ZONE:LO:HI");
+  if (parts.size() != 3) cairn::throw_invalid_input("cairn roc", "--reject", "\"" + text + "\"", "must be ZONE:LO:HI");
   cairn::ZoneRule rule;
   try {
     std::size_t used = 0;
     rule.zone = std::stoll(parts[0], &used);
     if (used != parts[0].size()) throw std::invalid_argument("zone");
   } catch (const std::exception&) {
-    cairn::detail::throw_invalid("cairn roc", "--reject", "\"" + text + "\"", "ZONE must be an integer");
+    cairn::throw_invalid_input("cairn roc", "--reject", "\"" + text + "\"", "ZONE must be an integer");
   }
   rule.reject = cairn::RejectBand{cairn::cli::parse_double_or_inf(parts[1], "--reject LO"),
                                   cairn::cli::parse_double_or_inf(parts[2], "--reject HI")};
@@ -188,7 +188,7 @@ void write_curve_csv(const std::string& path, const cairn::RocCurve& curve) {
   auto out = cairn::cli::open_output(path);
   cairn::io::write_csv_columns(out, {"threshold", "fall_out", "recall", "precision"},
                                {curve.thresholds, curve.fall_out, curve.recall, precision});
-  if (!out) cairn::detail::throw_invalid("cairn roc", "--output", "\"" + path + "\"", "could not be written");
+  if (!out) cairn::throw_invalid_input("cairn roc", "--output", "\"" + path + "\"", "could not be written");
 }
 
 json ci_json(double lower, double upper, double level) {
@@ -234,7 +234,7 @@ void run_roc(const RocCliOptions& o) {
     out["auc_se_hanley_mcneil"] =
         cairn::hanley_mcneil_se(unweighted_auc, static_cast<double>(positives), static_cast<double>(negatives));
     if (positives >= 2 && negatives >= 2) {
-      const auto ci = cairn::delong_ci(scores, l, 0.95, {.direction = direction});
+      const auto ci = cairn::delong_ci(scores, l, {.level = 0.95, .direction = direction});
       out["auc_var_delong"] = cairn::delong_variance(scores, l, {.direction = direction});
       out["auc_ci_delong"] = ci_json(ci.lower, ci.upper, ci.level);
     } else {
@@ -255,7 +255,7 @@ void run_roc(const RocCliOptions& o) {
                              {"fp", best.confusion.false_positives},     {"fn", best.confusion.false_negatives},
                              {"recall", json_number(best.recall)},       {"fall_out", json_number(best.fall_out)}};
     if (o.bootstrap > 0) {
-      const cairn::BootstrapOptions b{.replicates = o.bootstrap, .seed = o.seed, .direction = direction};
+      const cairn::BootstrapOptions b{.level = 0.95, .replicates = o.bootstrap, .seed = o.seed, .direction = direction};
       const auto ci = weights ? cairn::bootstrap_auc_ci(scores, l, *weights, b) : cairn::bootstrap_auc_ci(scores, l, b);
       out["auc_ci_bootstrap"] = ci_json(ci.lower, ci.upper, ci.level);
       out["auc_ci_bootstrap"]["replicates"] = o.bootstrap;
@@ -276,7 +276,7 @@ void run_roc(const RocCliOptions& o) {
       zones["overall"] = zone_row_json(report.overall, true);
       out["zones"] = zones;
     } else if (!o.reject.empty()) {
-      cairn::detail::throw_invalid(command, "--reject", "needs --zone");
+      cairn::throw_invalid_input(command, "--reject", "needs --zone");
     }
     if (!o.output.empty()) write_curve_csv(o.output, curve);
     if (!o.plot.empty()) write_plot(o.plot, {{&curve, "AUC = " + fixed(auc, 4)}}, &best, o.delta);
@@ -324,8 +324,10 @@ const cairn::cli::RegisterCommand registration{
     20, [](CLI::App& app) {
       auto o = std::make_shared<RocCliOptions>();
       auto c = std::make_shared<CompareCliOptions>();
-      auto* roc =
-          app.add_subcommand("roc", "ROC curve, AUC with DeLong / Hanley-McNeil uncertainty, cost-optimal threshold");
+      auto* roc = app.add_subcommand(
+          "roc",
+          "ROC curve, AUC with DeLong / Hanley-McNeil uncertainty, cost-optimal threshold min FP + delta FN and "
+          "per-zone refinement (Bonin-Font, Ortiz & Oliver 2010, eqs. 17-18, Table 1)");
       roc->add_option("--input", o->input, "CSV file (\"-\" = stdin), one row per sample");
       roc->add_option("--score", o->score,
                       "Score column (name or 0-based number); high = positive unless --lower-is-positive");
@@ -367,14 +369,14 @@ const cairn::cli::RegisterCommand registration{
     }};
 
 const cairn::cli::RegisterDemo demo{
-    20, "ROC/AUC: obstacle points from discrepancies (seed 001 §6)", [](cairn::cli::DemoContext& ctx) {
+    20, "ROC/AUC: obstacle points from discrepancies (Bonin-Font et al. 2010, §6)", [](cairn::cli::DemoContext& ctx) {
       const auto table = cairn::cli::load_table((ctx.data_dir / "roc_discrepancy.csv").string());
       const auto d = cairn::cli::column_by_name(table, "discrepancy_mm");
       const auto raw = cairn::cli::column_by_name(table, "discrepancy_raw_mm");
       const auto obstacle = cairn::cli::column_by_name(table, "obstacle");
       const auto zones = zone_ids(cairn::cli::column_by_name(table, "zone"), "zone");
       const auto delong = cairn::delong(d, obstacle);
-      const auto ci = cairn::delong_ci(d, obstacle, 0.95);
+      const auto ci = cairn::delong_ci(d, obstacle);
       const auto best = cairn::best_threshold(d, obstacle, {.delta = 0.5});
       ctx.out << table.rows << " features (" << delong.positives << " obstacle): AUC " << fixed(delong.auc, 4)
               << ", DeLong 95% CI [" << fixed(ci.lower, 4) << ", " << fixed(ci.upper, 4) << "], AP "

@@ -1,11 +1,12 @@
-// Evaluating an obstacle/ground point classifier the way seed 001 (§6.1–6.2, Table 1) does: every image feature
+// Evaluating an obstacle/ground point classifier the way Bonin-Font, Ortiz & Oliver (2010, "A visual navigation
+// strategy based on inverse perspective transformation", §6.1–6.2, Table 1) do: every image feature
 // has a discrepancy D (mm) between its inverse-perspective ground-plane positions in two frames; D > β means
 // obstacle. The image splits into four row zones (zone 3 above the horizon: always obstacle; zone 2 where D peaks;
 // zone 1 where D grows gradually; zone 0 at the bottom, D ≈ constant). We compare a single cost-optimal β with
 // per-zone β and a reject band (zone 1 features with 20 mm ≤ D ≤ 85 mm left unclassified), print the Table-1
 // columns, and write the ROC curve as SVG.
 //
-// The data is synthetic, shaped like the seed's (256×192 image, zones at v = 65, 90, 169). Usage:
+// The data is synthetic, shaped like the paper's (256×192 image, zones at v = 65, 90, 169). Usage:
 //   example_roc_zones [--write-csv FILE] [--svg FILE]
 // --write-csv writes the samples (that is how examples/data/roc_discrepancy.csv was made).
 #include <cmath>
@@ -39,7 +40,7 @@ Features synthesize(std::uint64_t seed, std::size_t count) {
     const double v = std::round(cairn::uniform_real(rng, 0, 192) * 100) / 100;
     const int zone = zone_of(v);
     // Above the horizon everything is an obstacle; lower rows hold mostly floor, and only a few obstacle
-    // points lie in zone 1 (the seed's Figure 9).
+    // points lie in zone 1 (the paper's Figure 9).
     const double obstacle_share = zone == 3 ? 1.0 : zone == 2 ? 0.55 : zone == 1 ? 0.08 : 0.10;
     const bool obstacle = cairn::uniform01(rng) < obstacle_share;
     double d = 0;
@@ -87,9 +88,9 @@ int main(int argc, char** argv) {
     std::printf("wrote %zu features to %s\n", f.u.size(), csv_path.c_str());
   }
 
-  // Overall performance (seed §6.1): AUC with its uncertainty, the cost-optimal β with δ = 0.5.
+  // Overall performance (the paper's §6.1): AUC with its uncertainty, the cost-optimal β with δ = 0.5.
   const auto delong = cairn::delong(f.discrepancy, f.obstacle);
-  const auto ci = cairn::delong_ci(f.discrepancy, f.obstacle, 0.95);
+  const auto ci = cairn::delong_ci(f.discrepancy, f.obstacle);  // 95 %: ConfidenceOptions{.level = 0.95}
   const auto beta = cairn::best_threshold(f.discrepancy, f.obstacle, {.delta = 0.5});
   std::printf("%zu features, %zu obstacle, %zu ground\n", f.u.size(), delong.positives, delong.negatives);
   std::printf("AUC %.4f (DeLong SE %.4f, 95%% CI %.4f-%.4f; Hanley-McNeil SE %.4f)\n", delong.auc,
@@ -100,7 +101,7 @@ int main(int argc, char** argv) {
   std::printf("refined vs raw matches: AUC %.4f vs %.4f, z = %.2f, p = %.2g\n\n", compare.auc1, compare.auc2, compare.z,
               compare.p_value);
 
-  // Refinement (seed §6.2) against the seed's common single β = 21 mm: zone 3 all obstacle, zone 0 β = 21 mm,
+  // Refinement (the paper's §6.2) against its common single β = 21 mm: zone 3 all obstacle, zone 0 β = 21 mm,
   // zones 1 and 2 by the cost rule, and zone 1's reject band [20, 85] mm.
   const cairn::ZoneOptions options{.delta = 0.5,
                                    .single_beta = 21.0,

@@ -1,5 +1,6 @@
-// cairn ROC/AUC tools: curves, areas, uncertainty, thresholds and zones (the obstacle-detection evaluation of the
-// inverse-perspective navigation paper). Contingency tables and entropy are in cairn/measure.hpp. See docs/roc.md.
+// cairn ROC/AUC tools: curves, areas, uncertainty, thresholds and zones (the obstacle-detection evaluation of
+// Bonin-Font, Ortiz & Oliver 2010, "A visual navigation strategy based on inverse perspective transformation").
+// Contingency tables and entropy are in cairn/measure.hpp. See docs/roc.md.
 #pragma once
 
 #include "cairn/roc/area.hpp"

@@ -116,7 +116,8 @@ TEST_CASE("partial_auc equals a brute-force clipped polyline; max 1 gives the AU
       const double expected = brute_force_partial_area(data.scores, data.labels, data.weights, max);
       CHECK(p.area == Approx(expected).margin(1e-13));
       CHECK(p.standardized == Approx(0.5 * (1.0 + (expected - max * max / 2) / (max - max * max / 2))).margin(1e-12));
-      const auto from_curve = cairn::partial_auc(cairn::roc_curve(data.scores, data.labels, data.weights), max);
+      const auto from_curve =
+          cairn::partial_auc(cairn::roc_curve(data.scores, data.labels, data.weights), {.max_fall_out = max});
       CHECK(from_curve.area == Approx(p.area).margin(1e-13));
     }
     const auto whole = cairn::partial_auc(data.scores, data.labels, {.max_fall_out = 1.0});

@@ -14,7 +14,7 @@ TEST_CASE("bootstrap_auc_ci: identical for 1 and 2 threads, and run to run", "[r
   for (const bool weighted : {false, true}) {
     INFO((weighted ? "weighted" : "unweighted"));
     auto run = [&](int threads) {
-      const cairn::BootstrapOptions options{.replicates = 203, .level = 0.9, .seed = 17, .threads = {threads}};
+      const cairn::BootstrapOptions options{.level = 0.9, .replicates = 203, .seed = 17, .threads = {threads}};
       return weighted ? cairn::bootstrap_auc_ci(data.scores, data.labels, data.weights, options)
                       : cairn::bootstrap_auc_ci(data.scores, data.labels, options);
     };
@@ -36,6 +36,15 @@ TEST_CASE("bootstrap_auc_ci: seeds, quantiles and the estimate", "[roc][bootstra
   const auto b = cairn::bootstrap_auc_ci(data.scores, data.labels, {.replicates = 500, .seed = 2});
   CHECK(a.replicate_auc != b.replicate_auc);
   CHECK(a.estimate == cairn::auc(data.scores, data.labels));
+  CHECK(a.method == cairn::CiMethod::bootstrap);
+  CHECK(a.level == 0.95);
+  CHECK(a.replicate_auc.size() == 500);
+  // The level goes through the options struct as for delong_ci: 90 % is narrower than 95 %, same replicates.
+  const auto narrow = cairn::bootstrap_auc_ci(data.scores, data.labels, {.level = 0.9, .replicates = 500, .seed = 1});
+  CHECK(narrow.replicate_auc == a.replicate_auc);
+  CHECK(narrow.level == 0.9);
+  CHECK(narrow.lower >= a.lower);
+  CHECK(narrow.upper <= a.upper);
   std::vector<double> sorted = a.replicate_auc;
   std::sort(sorted.begin(), sorted.end());
   // Type 7: h = (R − 1) p; 499 · 0.025 = 12.475 → x[12] + 0.475 (x[13] − x[12]).
@@ -67,7 +76,7 @@ TEST_CASE("bootstrap_auc_ci: the standard error agrees with DeLong's on a large 
   const auto delong = cairn::delong(data.scores, data.labels);
   // 400 replicates estimate an SD to about ±7 % (1/√(2·400)); allow 20 %.
   CHECK(boot.standard_error == Approx(delong.standard_error).epsilon(0.2));
-  const auto ci = cairn::delong_ci(data.scores, data.labels, 0.95);
+  const auto ci = cairn::delong_ci(data.scores, data.labels, {.level = 0.95});
   CHECK(boot.lower == Approx(ci.lower).margin(0.02));
   CHECK(boot.upper == Approx(ci.upper).margin(0.02));
 }

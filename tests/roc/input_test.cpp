@@ -229,8 +229,8 @@ TEST_CASE("bad input: options", "[roc][bad-input]") {
         "cairn::partial_auc: options.max_fall_out = 0: must be in (0, 1]");
   CHECK(invalid_input_message([&] { (void)cairn::partial_auc(scores, labels, {.max_fall_out = 1.5}); }) ==
         "cairn::partial_auc: options.max_fall_out = 1.5: must be in (0, 1]");
-  CHECK(invalid_input_message([&] { (void)cairn::delong_ci(scores, labels, 1.0); }) ==
-        "cairn::delong_ci: level = 1: must be in (0, 1)");
+  CHECK(invalid_input_message([&] { (void)cairn::delong_ci(scores, labels, {.level = 1.0}); }) ==
+        "cairn::delong_ci: options.level = 1: must be in (0, 1)");
   CHECK(invalid_input_message([&] { (void)cairn::best_threshold(scores, labels, {.delta = -1.0}); }) ==
         "cairn::best_threshold: options.delta = -1: must be finite and >= 0");
   CHECK(invalid_input_message([&] { (void)cairn::bootstrap_auc_ci(scores, labels, {.replicates = 1}); }) ==

@@ -1,4 +1,5 @@
-// Thresholds: confusion counts at any β (s > β positive), the cost-optimal β of FP + δ·FN (seed eq. 18) with
+// Thresholds: confusion counts at any β (s > β positive), the cost-optimal β of FP + δ·FN (Bonin-Font, Ortiz &
+// Oliver 2010, "A visual navigation strategy based on inverse perspective transformation", eq. 18) with
 // and without weights, Youden's J, and the tie rule (fewest positives), against brute-force scans.
 #include <cairn/roc.hpp>
 
@@ -72,7 +73,8 @@ TEST_CASE("confusion_at: counts, recall, fall-out, precision at any β", "[roc][
   CHECK(only_negative.fall_out() == 0.75);
 }
 
-TEST_CASE("best_threshold: the seed's cost FP + δ·FN on the known vectors", "[roc][threshold]") {
+TEST_CASE("best_threshold: the cost FP + δ·FN of Bonin-Font et al. (2010, eq. 18) on the known vectors",
+          "[roc][threshold]") {
   // Tied 6-sample case: vertices (FP, FN) = (0,3) (0,2) (1,1) (2,0) (3,0): with δ = ½ the costs are
   // 1.5, 1, 1.5, 2, 3 → β = 0.6 (0.8 alone positive).
   const std::vector<double> scores{0.1, 0.4, 0.4, 0.8, 0.6, 0.6};
@@ -123,7 +125,7 @@ TEST_CASE("best_threshold and youden_threshold equal brute-force scans (ties to 
         const auto from_curve = cairn::best_threshold(
             weighted ? cairn::roc_curve(data.scores, data.labels, data.weights, {.drop_collinear = true})
                      : cairn::roc_curve(data.scores, data.labels, {.drop_collinear = true}),
-            delta);
+            {.delta = delta});
         CHECK(from_curve.threshold == choice.threshold);
       }
       std::size_t best = 0;
@@ -151,4 +153,32 @@ TEST_CASE("best_threshold: all positives beat all negatives → β between the c
   CHECK(b.fall_out == 0.0);
   const auto all_positive = cairn::best_threshold(std::vector<double>{1, 2}, std::vector<int>{1, 0}, {.delta = 5.0});
   CHECK(all_positive.threshold == -inf);  // 1 FP (cost 1) beats 1 FN (cost 5): everything positive
+  // A computed curve takes the same options struct; the default δ is 0.5 there too.
+  const auto curve = cairn::roc_curve(scores, labels);
+  CHECK(cairn::best_threshold(curve).threshold == b.threshold);
+  CHECK(cairn::best_threshold(curve, {.delta = 0.5}).objective == b.objective);
+}
+
+TEST_CASE("Confusion: += adds cell by cell", "[roc][threshold]") {
+  cairn::Confusion total{1, 2, 3, 4};
+  total += cairn::Confusion{10, 20, 30, 40};
+  CHECK(total.true_positives == 11);
+  CHECK(total.false_positives == 22);
+  CHECK(total.true_negatives == 33);
+  CHECK(total.false_negatives == 44);
+  CHECK(total.positives() == 55);
+  CHECK(total.negatives() == 55);
+  // Counts at β over two halves of the data add up to the counts over all of it.
+  const std::vector<double> scores{0.1, 0.4, 0.35, 0.8, 0.5, 0.2};
+  const std::vector<int> labels{0, 0, 1, 1, 1, 0};
+  const std::vector<double> first(scores.begin(), scores.begin() + 3), second(scores.begin() + 3, scores.end());
+  const std::vector<int> first_labels(labels.begin(), labels.begin() + 3),
+      second_labels(labels.begin() + 3, labels.end());
+  cairn::Confusion halves = cairn::confusion_at(first, first_labels, 0.3);
+  halves += cairn::confusion_at(second, second_labels, 0.3);
+  const cairn::Confusion all = cairn::confusion_at(scores, labels, 0.3);
+  CHECK(halves.true_positives == all.true_positives);
+  CHECK(halves.false_positives == all.false_positives);
+  CHECK(halves.true_negatives == all.true_negatives);
+  CHECK(halves.false_negatives == all.false_negatives);
 }

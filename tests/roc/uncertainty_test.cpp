@@ -2,6 +2,7 @@
 // O(m·n) placement-value oracle, and pROC 1.18.0 (var(roc, method = "delong"), ci.auc, roc.test).
 #include <cairn/roc.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <string>
@@ -40,7 +41,7 @@ TEST_CASE("delong_variance equals the brute-force placement-value formula", "[ro
 TEST_CASE("delong_ci: AUC ± z·SE, clipped to [0, 1]", "[roc][delong][ci]") {
   const std::vector<double> scores{0.1, 0.4, 0.35, 0.8};
   const std::vector<int> labels{0, 0, 1, 1};
-  const auto ci = cairn::delong_ci(scores, labels, 0.95);
+  const auto ci = cairn::delong_ci(scores, labels);
   const double z = 1.959963984540054;
   CHECK(ci.estimate == 0.75);
   CHECK(ci.lower == Approx(0.75 - z * std::sqrt(0.125)).epsilon(1e-13));
@@ -50,6 +51,46 @@ TEST_CASE("delong_ci: AUC ± z·SE, clipped to [0, 1]", "[roc][delong][ci]") {
   CHECK(cairn::normal_quantile(0.5) == Approx(0.0).margin(1e-15));
   CHECK(cairn::normal_quantile(1e-10) == Approx(-6.361340902404056).epsilon(1e-12));
   CHECK(cairn::normal_quantile(0.95) == Approx(1.6448536269514715).epsilon(1e-14));
+}
+
+TEST_CASE("delong_ci: the options struct and the fields of the one interval type", "[roc][delong][ci]") {
+  const std::vector<double> scores{0.1, 0.4, 0.35, 0.8};
+  const std::vector<int> labels{0, 0, 1, 1};
+  const auto ci = cairn::delong_ci(scores, labels);
+  CHECK(ci.method == cairn::CiMethod::delong);
+  CHECK(ci.standard_error == Approx(std::sqrt(0.125)).epsilon(1e-15));  // DeLong variance 0.125 (hand computed)
+  CHECK(ci.replicate_auc.empty());
+  const double z99 = 2.5758293035489004;  // Φ⁻¹(0.995)
+  const auto ci99 = cairn::delong_ci(scores, labels, {.level = 0.99});
+  CHECK(ci99.level == 0.99);
+  CHECK(ci99.lower == Approx(std::max(0.0, 0.75 - z99 * std::sqrt(0.125))).margin(1e-13));
+  // Lower scores positive: the negated scores give the same interval.
+  const std::vector<double> negated{-0.1, -0.4, -0.35, -0.8};
+  const auto flipped = cairn::delong_ci(negated, labels, {.direction = cairn::ScoreDirection::lower_is_positive});
+  CHECK(flipped.estimate == ci.estimate);
+  CHECK(flipped.lower == ci.lower);
+  CHECK(flipped.upper == ci.upper);
+}
+
+TEST_CASE("hanley_mcneil_ci: AUC ± z·SE_Hanley-McNeil, clipped to [0, 1]", "[roc][hanley-mcneil][ci]") {
+  const std::vector<double> scores{0.1, 0.4, 0.35, 0.8};
+  const std::vector<int> labels{0, 0, 1, 1};
+  // A = 0.75, m = n = 2: SE² = (0.1875 + 0.0375 + (9/14 − 0.5625)) / 4 (Hanley & McNeil 1982, by hand).
+  const double se = std::sqrt((0.1875 + 0.0375 + (9.0 / 14.0 - 0.5625)) / 4.0);
+  const double z = 1.959963984540054;
+  const auto ci = cairn::hanley_mcneil_ci(scores, labels);
+  CHECK(ci.method == cairn::CiMethod::hanley_mcneil);
+  CHECK(ci.estimate == 0.75);
+  CHECK(ci.level == 0.95);
+  CHECK(ci.standard_error == Approx(se).epsilon(1e-15));
+  CHECK(ci.lower == Approx(0.75 - z * se).epsilon(1e-13));
+  CHECK(ci.upper == 1.0);                 // 0.75 + z·SE > 1
+  const double z80 = 1.2815515655446004;  // Φ⁻¹(0.9)
+  const auto ci80 = cairn::hanley_mcneil_ci(scores, labels, {.level = 0.8});
+  CHECK(ci80.lower == Approx(0.75 - z80 * se).epsilon(1e-13));
+  CHECK(ci80.upper == Approx(std::min(1.0, 0.75 + z80 * se)).epsilon(1e-13));
+  CHECK_THROWS_AS(cairn::hanley_mcneil_ci(scores, labels, {.level = 1.5}), cairn::invalid_input);
+  CHECK_THROWS_AS(cairn::hanley_mcneil_ci(scores, std::vector<int>{0, 0, 0, 0}), cairn::invalid_input);
 }
 
 TEST_CASE("hanley_mcneil_se: the 1982 formula", "[roc][hanley-mcneil]") {
@@ -72,6 +113,7 @@ TEST_CASE("hanley_mcneil_se: the 1982 formula", "[roc][hanley-mcneil]") {
 TEST_CASE("delong_test: identical scores, hand-checked z, symmetry", "[roc][delong][test]") {
   const auto data = roc_test::random_samples(51, 200, 10, 0.7);
   const auto same = cairn::delong_test(data.scores, data.scores, data.labels);
+  CHECK(same.auc1 == cairn::auc(data.scores, data.labels));  // the one AUC path
   CHECK(same.z == 0.0);
   CHECK(same.p_value == 1.0);
   CHECK(same.variance == 0.0);
@@ -131,10 +173,10 @@ TEST_CASE("delong, delong_ci and delong_test match pROC 1.18.0", "[roc][delong][
     CHECK(d2.auc == Approx(e.at("auc2")).margin(1e-13));
     CHECK(d1.variance == Approx(e.at("var_delong1")).epsilon(1e-11));
     CHECK(d2.variance == Approx(e.at("var_delong2")).epsilon(1e-11));
-    const auto ci95 = cairn::delong_ci(d.scores, d.labels, 0.95);
+    const auto ci95 = cairn::delong_ci(d.scores, d.labels);
     CHECK(ci95.lower == Approx(e.at("ci95_lower1")).margin(1e-12));
     CHECK(ci95.upper == Approx(e.at("ci95_upper1")).margin(1e-12));
-    const auto ci90 = cairn::delong_ci(d.scores, d.labels, 0.90);
+    const auto ci90 = cairn::delong_ci(d.scores, d.labels, {.level = 0.90});
     CHECK(ci90.lower == Approx(e.at("ci90_lower1")).margin(1e-12));
     CHECK(ci90.upper == Approx(e.at("ci90_upper1")).margin(1e-12));
     const auto test = cairn::delong_test(d.scores, d.scores2, d.labels);

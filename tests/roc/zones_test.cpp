@@ -1,5 +1,5 @@
-// Zones and refinement (seed 001 §6.2, Table 1): a hand-computed four-zone scene with a fixed β, cost-optimal β,
-// a reject band and an "all positive" zone, the overall row, weights, and the rule checks.
+// Zones and refinement (Bonin-Font, Ortiz & Oliver 2010, §6.2, Table 1): a hand-computed four-zone scene with a fixed
+// β, cost-optimal β, a reject band and an "all positive" zone, the overall row, weights, and the rule checks.
 #include <cairn/roc.hpp>
 
 #include <cmath>

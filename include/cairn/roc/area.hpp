@@ -15,9 +15,10 @@
 
 namespace cairn {
 
+/// Options of partial_auc.
 struct PartialAucOptions {
-  double max_fall_out = 1.0;  // upper end of the fall-out range [0, max_fall_out], in (0, 1]
-  ScoreDirection direction = ScoreDirection::higher_is_positive;
+  double max_fall_out = 1.0;  ///< upper end of the fall-out range [0, max_fall_out], in (0, 1]; 1: the AUC
+  ScoreDirection direction = ScoreDirection::higher_is_positive;  ///< not used for a computed curve
 };
 
 /// Partial area under the ROC curve over fall-out ∈ [0, max_fall_out].
@@ -120,19 +121,14 @@ double average_precision_from_ranked(const RankedSamples<S, P>& ranked, ScoreDir
 /// Throws cairn::invalid_input for empty input, size mismatch, non-finite scores, invalid labels, one class.
 template <ScoreSequence S, LabelInput L>
 double auc(const S& scores, const L& labels, const RocOptions& options = {}) {
-  const auto s = values_view(scores);
-  const auto l = detail::label_view(labels);
-  const auto ranked = detail::rank_samples("cairn::auc", s.span(), l, std::span<const detail::NoWeights>{});
+  const auto ranked = detail::rank_input("cairn::auc", scores, labels);
   return detail::auc_from_ranked(ranked, options.direction);
 }
 
 /// Weighted AUC: Σᵢⱼ wᵢ wⱼ ψ(sᵢ, sⱼ) / (Σ w⁺ Σ w⁻) over positive i and negative j (ψ = 1, ½, 0).
 template <ScoreSequence S, LabelInput L, WeightSequence W>
 double auc(const S& scores, const L& labels, const W& weights, const RocOptions& options = {}) {
-  const auto s = values_view(scores);
-  const auto l = detail::label_view(labels);
-  const auto w = values_view(weights);
-  const auto ranked = detail::rank_samples("cairn::auc", s.span(), l, w.span());
+  const auto ranked = detail::rank_input("cairn::auc", scores, labels, weights);
   return detail::auc_from_ranked(ranked, options.direction);
 }
 
@@ -151,9 +147,7 @@ inline double auc(const RocCurve& curve) {
 template <ScoreSequence S, LabelInput L>
 PartialAuc partial_auc(const S& scores, const L& labels, const PartialAucOptions& options) {
   detail::check_max_fall_out("cairn::partial_auc", options.max_fall_out);
-  const auto s = values_view(scores);
-  const auto l = detail::label_view(labels);
-  const auto ranked = detail::rank_samples("cairn::partial_auc", s.span(), l, std::span<const detail::NoWeights>{});
+  const auto ranked = detail::rank_input("cairn::partial_auc", scores, labels);
   return detail::partial_auc_from_ranked(ranked, options.direction, options.max_fall_out);
 }
 
@@ -161,15 +155,14 @@ PartialAuc partial_auc(const S& scores, const L& labels, const PartialAucOptions
 template <ScoreSequence S, LabelInput L, WeightSequence W>
 PartialAuc partial_auc(const S& scores, const L& labels, const W& weights, const PartialAucOptions& options) {
   detail::check_max_fall_out("cairn::partial_auc", options.max_fall_out);
-  const auto s = values_view(scores);
-  const auto l = detail::label_view(labels);
-  const auto w = values_view(weights);
-  const auto ranked = detail::rank_samples("cairn::partial_auc", s.span(), l, w.span());
+  const auto ranked = detail::rank_input("cairn::partial_auc", scores, labels, weights);
   return detail::partial_auc_from_ranked(ranked, options.direction, options.max_fall_out);
 }
 
-/// Partial AUC of a computed curve. O(vertices).
-inline PartialAuc partial_auc(const RocCurve& curve, double max_fall_out) {
+/// Partial AUC of a computed curve over fall-out ∈ [0, options.max_fall_out] (options.direction is not used:
+/// the curve has its own). O(vertices). Throws cairn::invalid_input unless max_fall_out is in (0, 1].
+inline PartialAuc partial_auc(const RocCurve& curve, const PartialAucOptions& options) {
+  const double max_fall_out = options.max_fall_out;
   detail::check_max_fall_out("cairn::partial_auc", max_fall_out);
   detail::PartialArea accumulator{max_fall_out};
   for (std::size_t k = 1; k < curve.size(); ++k) accumulator.add(curve.fall_out[k], curve.recall[k]);
@@ -180,20 +173,14 @@ inline PartialAuc partial_auc(const RocCurve& curve, double max_fall_out) {
 /// scikit-learn's average_precision_score). O(n); same checks as auc.
 template <ScoreSequence S, LabelInput L>
 double average_precision(const S& scores, const L& labels, const RocOptions& options = {}) {
-  const auto s = values_view(scores);
-  const auto l = detail::label_view(labels);
-  const auto ranked =
-      detail::rank_samples("cairn::average_precision", s.span(), l, std::span<const detail::NoWeights>{});
+  const auto ranked = detail::rank_input("cairn::average_precision", scores, labels);
   return detail::average_precision_from_ranked(ranked, options.direction);
 }
 
 /// Weighted average precision.
 template <ScoreSequence S, LabelInput L, WeightSequence W>
 double average_precision(const S& scores, const L& labels, const W& weights, const RocOptions& options = {}) {
-  const auto s = values_view(scores);
-  const auto l = detail::label_view(labels);
-  const auto w = values_view(weights);
-  const auto ranked = detail::rank_samples("cairn::average_precision", s.span(), l, w.span());
+  const auto ranked = detail::rank_input("cairn::average_precision", scores, labels, weights);
   return detail::average_precision_from_ranked(ranked, options.direction);
 }
 

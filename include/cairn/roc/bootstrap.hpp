@@ -23,22 +23,13 @@
 
 namespace cairn {
 
+/// Options of bootstrap_auc_ci.
 struct BootstrapOptions {
-  std::size_t replicates = 2000;  // pROC's default boot.n
-  double level = 0.95;
-  std::uint64_t seed = 0;  // replicate r draws from cairn::Rng::stream(seed, r)
+  double level = 0.95;            ///< coverage of the percentile interval, in (0, 1)
+  std::size_t replicates = 2000;  ///< number of resamples, ≥ 2 (pROC's default boot.n)
+  std::uint64_t seed = 0;         ///< replicate r draws from cairn::Rng::stream(seed, r)
   ScoreDirection direction = ScoreDirection::higher_is_positive;
-  Threads threads{};  // replicates run in parallel; the result does not depend on the count
-};
-
-/// Percentile interval of the replicate AUCs (quantiles of type 7, as R's quantile()).
-struct BootstrapCi {
-  double estimate = 0.0;  // AUC of the data
-  double lower = 0.0;     // (1 − level)/2 quantile of the replicates
-  double upper = 0.0;     // (1 + level)/2 quantile
-  double level = 0.95;
-  double standard_error = 0.0;        // standard deviation of the replicates
-  std::vector<double> replicate_auc;  // replicate r's AUC at index r
+  Threads threads{};  ///< replicates run in parallel (0: all cores); the result does not depend on the count
 };
 
 namespace detail {
@@ -52,7 +43,7 @@ inline double quantile_type7(std::span<const double> sorted, double p) {
 }
 
 template <class S, class P>
-BootstrapCi bootstrap_from_ranked(const RankedSamples<S, P>& ranked, const BootstrapOptions& options) {
+ConfidenceInterval bootstrap_from_ranked(const RankedSamples<S, P>& ranked, const BootstrapOptions& options) {
   const std::size_t m = ranked.positives();
   const std::size_t n = ranked.negatives();
   // Groups best first, as runs of positions in walk order (position u = the u-th positive met by the walk),
@@ -78,8 +69,9 @@ BootstrapCi bootstrap_from_ranked(const RankedSamples<S, P>& ranked, const Boots
     group_neg.push_back(static_cast<std::uint32_t>(last - first) - cp);
   });
 
-  BootstrapCi result;
+  ConfidenceInterval result;
   result.level = options.level;
+  result.method = CiMethod::bootstrap;
   result.estimate = auc_from_ranked(ranked, options.direction);
   result.replicate_auc.assign(options.replicates, 0.0);
   constexpr std::size_t replicates_per_block = 8;
@@ -149,9 +141,7 @@ BootstrapCi bootstrap_from_ranked(const RankedSamples<S, P>& ranked, const Boots
 
 inline void check_bootstrap_options(std::string_view function, const BootstrapOptions& options) {
   if (options.replicates < 2) throw_invalid(function, "options.replicates", options.replicates, "must be >= 2");
-  if (!(options.level > 0.0 && options.level < 1.0)) {
-    throw_invalid(function, "options.level", options.level, "must be in (0, 1)");
-  }
+  check_level(function, options.level);
   if (options.threads.count < 0) {
     throw_invalid(function, "options.threads.count", options.threads.count, "must be >= 0");
   }
@@ -162,26 +152,23 @@ inline void check_bootstrap_options(std::string_view function, const BootstrapOp
 /// Stratified bootstrap percentile CI of the AUC: `options.replicates` resamples, each drawing m positives
 /// and n negatives with replacement (positives first, from cairn::Rng::stream(seed, r)). O(R·(m + n + G))
 /// time for R replicates and G distinct scores, after one O(n) radix sort; O(n) memory per running block.
-/// Identical results for any thread count. Throws cairn::invalid_input as auc does, and for fewer than
-/// 2 replicates or a level outside (0, 1).
+/// Identical results for any thread count. Returns the percentile interval (quantiles of type 7, as R's
+/// quantile()) with method CiMethod::bootstrap, the replicates' standard deviation as `standard_error` and every
+/// replicate's AUC in `replicate_auc`. Throws cairn::invalid_input as auc does, for fewer than 2 replicates,
+/// a level outside (0, 1) or a negative thread count.
 template <ScoreSequence S, LabelInput L>
-BootstrapCi bootstrap_auc_ci(const S& scores, const L& labels, const BootstrapOptions& options = {}) {
+ConfidenceInterval bootstrap_auc_ci(const S& scores, const L& labels, const BootstrapOptions& options = {}) {
   detail::check_bootstrap_options("cairn::bootstrap_auc_ci", options);
-  const auto s = values_view(scores);
-  const auto l = detail::label_view(labels);
-  const auto ranked =
-      detail::rank_samples("cairn::bootstrap_auc_ci", s.span(), l, std::span<const detail::NoWeights>{});
+  const auto ranked = detail::rank_input("cairn::bootstrap_auc_ci", scores, labels);
   return detail::bootstrap_from_ranked(ranked, options);
 }
 
 /// Weighted stratified bootstrap: samples are drawn uniformly within their class and count with their weight.
 template <ScoreSequence S, LabelInput L, WeightSequence W>
-BootstrapCi bootstrap_auc_ci(const S& scores, const L& labels, const W& weights, const BootstrapOptions& options = {}) {
+ConfidenceInterval bootstrap_auc_ci(const S& scores, const L& labels, const W& weights,
+                                    const BootstrapOptions& options = {}) {
   detail::check_bootstrap_options("cairn::bootstrap_auc_ci", options);
-  const auto s = values_view(scores);
-  const auto l = detail::label_view(labels);
-  const auto w = values_view(weights);
-  const auto ranked = detail::rank_samples("cairn::bootstrap_auc_ci", s.span(), l, w.span());
+  const auto ranked = detail::rank_input("cairn::bootstrap_auc_ci", scores, labels, weights);
   return detail::bootstrap_from_ranked(ranked, options);
 }
 

@@ -1,5 +1,6 @@
-// ROC curve (recall against fall-out, seed 001 eq. 17) and precision–recall curve, from scores and binary
-// labels with optional sample weights: one vertex per distinct score, ties as diagonal segments, thresholds kept.
+// ROC curve (recall against fall-out, eq. 17 of Bonin-Font, Ortiz & Oliver 2010) and precision–recall curve, from
+// scores and binary labels with optional sample weights: one vertex per distinct score, ties as diagonal segments,
+// thresholds kept.
 #pragma once
 
 #include <cstddef>
@@ -14,14 +15,10 @@
 
 namespace cairn {
 
-/// Options shared by the ROC functions that only need the score direction.
-struct RocOptions {
-  ScoreDirection direction = ScoreDirection::higher_is_positive;
-};
-
+/// Options of roc_curve.
 struct RocCurveOptions {
+  bool drop_collinear = false;  ///< drop vertices lying exactly on the segment between their neighbours
   ScoreDirection direction = ScoreDirection::higher_is_positive;
-  bool drop_collinear = false;  // drop vertices lying exactly on the segment between their neighbours
 };
 
 /// ROC curve from (0, 0) to (1, 1). Vertex k classifies positive every sample with s > thresholds[k]
@@ -177,29 +174,21 @@ PrecisionRecallCurve precision_recall_from_ranked(const RankedSamples<S, P>& ran
 /// invalid, or one class is missing. Thread-safe (no shared state).
 template <ScoreSequence S, LabelInput L>
 RocCurve roc_curve(const S& scores, const L& labels, const RocCurveOptions& options = {}) {
-  const auto s = values_view(scores);
-  const auto l = detail::label_view(labels);
-  const auto ranked = detail::rank_samples("cairn::roc_curve", s.span(), l, std::span<const detail::NoWeights>{});
+  const auto ranked = detail::rank_input("cairn::roc_curve", scores, labels);
   return detail::roc_from_ranked(ranked, options.direction, options.drop_collinear);
 }
 
 /// Weighted ROC curve: each sample counts with its weight (finite, ≥ 0; zero-weight samples are ignored).
 template <ScoreSequence S, LabelInput L, WeightSequence W>
 RocCurve roc_curve(const S& scores, const L& labels, const W& weights, const RocCurveOptions& options = {}) {
-  const auto s = values_view(scores);
-  const auto l = detail::label_view(labels);
-  const auto w = values_view(weights);
-  const auto ranked = detail::rank_samples("cairn::roc_curve", s.span(), l, w.span());
+  const auto ranked = detail::rank_input("cairn::roc_curve", scores, labels, weights);
   return detail::roc_from_ranked(ranked, options.direction, options.drop_collinear);
 }
 
 /// Precision–recall curve of `scores` against `labels`. O(n); same checks as roc_curve.
 template <ScoreSequence S, LabelInput L>
 PrecisionRecallCurve precision_recall_curve(const S& scores, const L& labels, const RocOptions& options = {}) {
-  const auto s = values_view(scores);
-  const auto l = detail::label_view(labels);
-  const auto ranked =
-      detail::rank_samples("cairn::precision_recall_curve", s.span(), l, std::span<const detail::NoWeights>{});
+  const auto ranked = detail::rank_input("cairn::precision_recall_curve", scores, labels);
   return detail::precision_recall_from_ranked(ranked, options.direction);
 }
 
@@ -207,10 +196,7 @@ PrecisionRecallCurve precision_recall_curve(const S& scores, const L& labels, co
 template <ScoreSequence S, LabelInput L, WeightSequence W>
 PrecisionRecallCurve precision_recall_curve(const S& scores, const L& labels, const W& weights,
                                             const RocOptions& options = {}) {
-  const auto s = values_view(scores);
-  const auto l = detail::label_view(labels);
-  const auto w = values_view(weights);
-  const auto ranked = detail::rank_samples("cairn::precision_recall_curve", s.span(), l, w.span());
+  const auto ranked = detail::rank_input("cairn::precision_recall_curve", scores, labels, weights);
   return detail::precision_recall_from_ranked(ranked, options.direction);
 }
 

@@ -1,5 +1,6 @@
-// Thresholds (seed 001 eqs. 17–18): the confusion counts, recall, fall-out and precision at any β, the β that
-// minimises the cost FP(β) + δ·FN(β) (the seed uses δ = 0.5) and the β maximising Youden's J = recall − fall-out.
+// Thresholds (Bonin-Font, Ortiz & Oliver 2010, eqs. 17–18): the confusion counts, recall, fall-out and precision
+// at any β, the β that minimises the cost FP(β) + δ·FN(β) (the paper uses δ = 0.5) and the β maximising Youden's
+// J = recall − fall-out.
 #pragma once
 
 #include <cmath>
@@ -24,6 +25,15 @@ struct Confusion {
   double true_negatives = 0.0;
   double false_negatives = 0.0;
 
+  /// Adds another set of counts cell by cell (e.g. per-zone counts into a total).
+  Confusion& operator+=(const Confusion& other) noexcept {
+    true_positives += other.true_positives;
+    false_positives += other.false_positives;
+    true_negatives += other.true_negatives;
+    false_negatives += other.false_negatives;
+    return *this;
+  }
+
   [[nodiscard]] double positives() const noexcept { return true_positives + false_negatives; }
   [[nodiscard]] double negatives() const noexcept { return false_positives + true_negatives; }
   /// TP / (TP + FN); NaN when there are no positives.
@@ -41,9 +51,10 @@ struct Confusion {
   }
 };
 
+/// Options of best_threshold.
 struct ThresholdOptions {
-  double delta = 0.5;  // weight δ of a false negative against a false positive (the seed: 0.5)
-  ScoreDirection direction = ScoreDirection::higher_is_positive;
+  double delta = 0.5;  ///< weight δ of a false negative against a false positive, finite and ≥ 0 (the paper: 0.5)
+  ScoreDirection direction = ScoreDirection::higher_is_positive;  ///< not used for a computed curve
 };
 
 /// A chosen threshold β (positive when s > β; s < β for lower_is_positive) and what it gives.
@@ -134,13 +145,20 @@ inline auto youden_objective() {
 inline bool lower_is_better(double a, double b) { return a < b; }
 inline bool higher_is_better(double a, double b) { return a > b; }
 
-template <class S, class T, class W>
+/// Counts every sample (the default of confusion_from's `counted`).
+struct AllSamples {
+  constexpr bool operator()(std::size_t) const noexcept { return true; }
+};
+
+/// Confusion counts at β of the samples i with counted(i) (weights summed when given). O(n), no checks.
+template <class S, class T, class W, class Counted = AllSamples>
 Confusion confusion_from(std::span<const S> scores, const LabelView<T>& labels, std::span<const W> weights, double beta,
-                         ScoreDirection direction) {
+                         ScoreDirection direction, Counted counted = {}) {
   constexpr bool with_weights = !std::is_same_v<W, NoWeights>;
   Confusion c;
   const bool higher = direction == ScoreDirection::higher_is_positive;
   for (std::size_t i = 0; i < scores.size(); ++i) {
+    if (!counted(i)) continue;
     double w = 1.0;
     if constexpr (with_weights) w = static_cast<double>(weights[i]);
     const auto s = static_cast<double>(scores[i]);
@@ -193,14 +211,12 @@ Confusion confusion_at(const S& scores, const L& labels, const W& weights, doubl
   return detail::checked_confusion("cairn::confusion_at", s.span(), l, w.span(), beta, options.direction);
 }
 
-/// The β minimising FP(β) + δ·FN(β) over every distinct cut of the scores (seed 001 eq. 18), ties to the
+/// The β minimising FP(β) + δ·FN(β) over every distinct cut of the scores (Bonin-Font et al. 2010, eq. 18), ties to the
 /// fewest positives. O(n). Throws as auc does, and unless δ is finite and ≥ 0.
 template <ScoreSequence S, LabelInput L>
 ThresholdChoice best_threshold(const S& scores, const L& labels, const ThresholdOptions& options = {}) {
   detail::check_delta("cairn::best_threshold", options.delta);
-  const auto s = values_view(scores);
-  const auto l = detail::label_view(labels);
-  const auto ranked = detail::rank_samples("cairn::best_threshold", s.span(), l, std::span<const detail::NoWeights>{});
+  const auto ranked = detail::rank_input("cairn::best_threshold", scores, labels);
   return detail::choose_threshold(ranked, options.direction, detail::cost_objective(options.delta),
                                   detail::lower_is_better);
 }
@@ -210,37 +226,29 @@ template <ScoreSequence S, LabelInput L, WeightSequence W>
 ThresholdChoice best_threshold(const S& scores, const L& labels, const W& weights,
                                const ThresholdOptions& options = {}) {
   detail::check_delta("cairn::best_threshold", options.delta);
-  const auto s = values_view(scores);
-  const auto l = detail::label_view(labels);
-  const auto w = values_view(weights);
-  const auto ranked = detail::rank_samples("cairn::best_threshold", s.span(), l, w.span());
+  const auto ranked = detail::rank_input("cairn::best_threshold", scores, labels, weights);
   return detail::choose_threshold(ranked, options.direction, detail::cost_objective(options.delta),
                                   detail::lower_is_better);
 }
 
-/// Cost-optimal vertex of a computed curve (dropped collinear vertices never change the optimum). O(vertices).
-inline ThresholdChoice best_threshold(const RocCurve& curve, double delta = 0.5) {
-  detail::check_delta("cairn::best_threshold", delta);
-  return detail::choose_threshold(curve, detail::cost_objective(delta), detail::lower_is_better);
+/// Cost-optimal vertex of a computed curve (dropped collinear vertices never change the optimum);
+/// options.direction is not used (the curve has its own). O(vertices). Throws unless δ is finite and ≥ 0.
+inline ThresholdChoice best_threshold(const RocCurve& curve, const ThresholdOptions& options = {}) {
+  detail::check_delta("cairn::best_threshold", options.delta);
+  return detail::choose_threshold(curve, detail::cost_objective(options.delta), detail::lower_is_better);
 }
 
 /// The β maximising Youden's J = recall − fall-out, ties to the fewest positives. O(n).
 template <ScoreSequence S, LabelInput L>
 ThresholdChoice youden_threshold(const S& scores, const L& labels, const RocOptions& options = {}) {
-  const auto s = values_view(scores);
-  const auto l = detail::label_view(labels);
-  const auto ranked =
-      detail::rank_samples("cairn::youden_threshold", s.span(), l, std::span<const detail::NoWeights>{});
+  const auto ranked = detail::rank_input("cairn::youden_threshold", scores, labels);
   return detail::choose_threshold(ranked, options.direction, detail::youden_objective(), detail::higher_is_better);
 }
 
 /// Weighted Youden's J.
 template <ScoreSequence S, LabelInput L, WeightSequence W>
 ThresholdChoice youden_threshold(const S& scores, const L& labels, const W& weights, const RocOptions& options = {}) {
-  const auto s = values_view(scores);
-  const auto l = detail::label_view(labels);
-  const auto w = values_view(weights);
-  const auto ranked = detail::rank_samples("cairn::youden_threshold", s.span(), l, w.span());
+  const auto ranked = detail::rank_input("cairn::youden_threshold", scores, labels, weights);
   return detail::choose_threshold(ranked, options.direction, detail::youden_objective(), detail::higher_is_better);
 }
 

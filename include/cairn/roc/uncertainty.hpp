@@ -27,12 +27,28 @@
 
 namespace cairn {
 
-/// A confidence interval for an AUC.
+/// How a ConfidenceInterval was computed.
+enum class CiMethod {
+  delong,         ///< AUC ± z·SE with DeLong et al.'s (1988) variance
+  hanley_mcneil,  ///< AUC ± z·SE with Hanley & McNeil's (1982) standard error
+  bootstrap,      ///< percentile interval of stratified bootstrap replicates
+};
+
+/// A confidence interval for an AUC, the one result type of delong_ci, hanley_mcneil_ci and bootstrap_auc_ci.
 struct ConfidenceInterval {
-  double estimate = 0.0;  // the AUC of the data
-  double lower = 0.0;
-  double upper = 0.0;
-  double level = 0.95;
+  double estimate = 0.0;        ///< the AUC of the data
+  double lower = 0.0;           ///< normal methods: max(0, estimate − z·SE); bootstrap: the (1 − level)/2 quantile
+  double upper = 0.0;           ///< normal methods: min(1, estimate + z·SE); bootstrap: the (1 + level)/2 quantile
+  double level = 0.95;          ///< the coverage asked for, in (0, 1)
+  double standard_error = 0.0;  ///< the SE of the method; bootstrap: the replicates' standard deviation
+  CiMethod method = CiMethod::delong;
+  std::vector<double> replicate_auc{};  ///< bootstrap only: replicate r's AUC at index r (empty otherwise)
+};
+
+/// Options of the normal-theory intervals (delong_ci, hanley_mcneil_ci).
+struct ConfidenceOptions {
+  double level = 0.95;  ///< coverage, in (0, 1); z = Φ⁻¹((1 + level)/2)
+  ScoreDirection direction = ScoreDirection::higher_is_positive;
 };
 
 /// DeLong's estimate: the AUC, its variance S₁₀/m + S₀₁/n and standard error.
@@ -57,7 +73,20 @@ struct DelongTest {
 namespace detail {
 
 inline void check_level(std::string_view function, double level) {
-  if (!(level > 0.0 && level < 1.0)) detail::throw_invalid(function, "level", level, "must be in (0, 1)");
+  if (!(level > 0.0 && level < 1.0)) throw_invalid(function, "options.level", level, "must be in (0, 1)");
+}
+
+/// The normal interval estimate ± z·SE, z = Φ⁻¹((1 + level)/2), clipped to [0, 1].
+inline ConfidenceInterval normal_interval(double estimate, double standard_error, double level, CiMethod method) {
+  const double z = normal_quantile(0.5 + 0.5 * level);
+  ConfidenceInterval ci;
+  ci.estimate = estimate;
+  ci.lower = std::clamp(estimate - z * standard_error, 0.0, 1.0);
+  ci.upper = std::clamp(estimate + z * standard_error, 0.0, 1.0);
+  ci.level = level;
+  ci.standard_error = standard_error;
+  ci.method = method;
+  return ci;
 }
 
 inline void require_two_per_class(std::string_view function, std::size_t positives, std::size_t negatives) {
@@ -138,12 +167,6 @@ void for_each_placement(const RankedSamples<S, std::uint32_t>& ranked, ScoreDire
   });
 }
 
-template <class S, class P>
-double exact_auc(const RankedSamples<S, P>& ranked, ScoreDirection direction) {
-  return static_cast<double>(twice_mann_whitney_u(ranked, direction)) /
-         (2.0 * static_cast<double>(ranked.positives()) * static_cast<double>(ranked.negatives()));
-}
-
 }  // namespace detail
 
 /// Hanley & McNeil's (1982) standard error of an AUC from `positives` and `negatives` samples:
@@ -169,10 +192,7 @@ inline double hanley_mcneil_se(double auc_value, double positives, double negati
 /// Hanley–McNeil standard error of the AUC of `scores` against `labels` (unweighted counts). O(n).
 template <ScoreSequence S, LabelInput L>
 double hanley_mcneil_se(const S& scores, const L& labels, const RocOptions& options = {}) {
-  const auto s = values_view(scores);
-  const auto l = detail::label_view(labels);
-  const auto ranked =
-      detail::rank_samples("cairn::hanley_mcneil_se", s.span(), l, std::span<const detail::NoWeights>{});
+  const auto ranked = detail::rank_input("cairn::hanley_mcneil_se", scores, labels);
   const double a = detail::auc_from_ranked(ranked, options.direction);
   return hanley_mcneil_se(a, static_cast<double>(ranked.positives()), static_cast<double>(ranked.negatives()));
 }
@@ -182,9 +202,7 @@ double hanley_mcneil_se(const S& scores, const L& labels, const RocOptions& opti
 /// than 2 samples.
 template <ScoreSequence S, LabelInput L>
 DelongEstimate delong(const S& scores, const L& labels, const RocOptions& options = {}) {
-  const auto s = values_view(scores);
-  const auto l = detail::label_view(labels);
-  const auto ranked = detail::rank_samples("cairn::delong", s.span(), l, std::span<const detail::NoWeights>{});
+  const auto ranked = detail::rank_input("cairn::delong", scores, labels);
   detail::require_two_per_class("cairn::delong", ranked.positives(), ranked.negatives());
   return detail::delong_from_ranked(ranked, options.direction);
 }
@@ -195,23 +213,30 @@ double delong_variance(const S& scores, const L& labels, const RocOptions& optio
   return delong(scores, labels, options).variance;
 }
 
-/// Normal confidence interval AUC ± z_{(1+level)/2} · √var_DeLong, clipped to [0, 1] (as pROC's
-/// ci.auc(method = "delong")). Throws also unless level ∈ (0, 1).
+/// Normal confidence interval AUC ± z·√var_DeLong, z = Φ⁻¹((1 + level)/2), clipped to [0, 1] (as pROC's
+/// ci.auc(method = "delong")); `standard_error` is DeLong's. `cairn::delong_ci(s, l)` is the 95 % interval,
+/// `cairn::delong_ci(s, l, {.level = 0.99})` another. O(n). Throws cairn::invalid_input as delong does, and
+/// unless options.level ∈ (0, 1).
 template <ScoreSequence S, LabelInput L>
-ConfidenceInterval delong_ci(const S& scores, const L& labels, double level = 0.95, const RocOptions& options = {}) {
-  detail::check_level("cairn::delong_ci", level);
-  const auto s = values_view(scores);
-  const auto l = detail::label_view(labels);
-  const auto ranked = detail::rank_samples("cairn::delong_ci", s.span(), l, std::span<const detail::NoWeights>{});
+ConfidenceInterval delong_ci(const S& scores, const L& labels, const ConfidenceOptions& options = {}) {
+  detail::check_level("cairn::delong_ci", options.level);
+  const auto ranked = detail::rank_input("cairn::delong_ci", scores, labels);
   detail::require_two_per_class("cairn::delong_ci", ranked.positives(), ranked.negatives());
   const DelongEstimate estimate = detail::delong_from_ranked(ranked, options.direction);
-  const double z = normal_quantile(0.5 + 0.5 * level);
-  ConfidenceInterval ci;
-  ci.estimate = estimate.auc;
-  ci.lower = std::clamp(estimate.auc - z * estimate.standard_error, 0.0, 1.0);
-  ci.upper = std::clamp(estimate.auc + z * estimate.standard_error, 0.0, 1.0);
-  ci.level = level;
-  return ci;
+  return detail::normal_interval(estimate.auc, estimate.standard_error, options.level, CiMethod::delong);
+}
+
+/// Normal confidence interval AUC ± z·SE_Hanley–McNeil, z = Φ⁻¹((1 + level)/2), clipped to [0, 1], from the
+/// unweighted counts of the two classes (see hanley_mcneil_se). O(n). Throws cairn::invalid_input as auc does,
+/// and unless options.level ∈ (0, 1).
+template <ScoreSequence S, LabelInput L>
+ConfidenceInterval hanley_mcneil_ci(const S& scores, const L& labels, const ConfidenceOptions& options = {}) {
+  detail::check_level("cairn::hanley_mcneil_ci", options.level);
+  const auto ranked = detail::rank_input("cairn::hanley_mcneil_ci", scores, labels);
+  const double a = detail::auc_from_ranked(ranked, options.direction);
+  const double se =
+      hanley_mcneil_se(a, static_cast<double>(ranked.positives()), static_cast<double>(ranked.negatives()));
+  return detail::normal_interval(a, se, options.level, CiMethod::hanley_mcneil);
 }
 
 /// DeLong's paired test comparing the AUCs of `scores1` and `scores2` on the same samples and `labels`
@@ -232,11 +257,11 @@ DelongTest delong_test(const S1& scores1, const S2& scores2, const L& labels, co
   double auc1 = 0.0;
   {
     const auto ranked = detail::indexed_ranking(function, "scores1", a.span(), l);
-    auc1 = detail::exact_auc(ranked, options.direction);
+    auc1 = detail::auc_from_ranked(ranked, options.direction);
     detail::for_each_placement(ranked, options.direction, [&](std::uint32_t i, bool, double v) { placement1[i] = v; });
   }
   const auto ranked2 = detail::indexed_ranking(function, "scores2", b.span(), l);
-  const double auc2 = detail::exact_auc(ranked2, options.direction);
+  const double auc2 = detail::auc_from_ranked(ranked2, options.direction);
   detail::for_each_placement(ranked2, options.direction, [&](std::uint32_t i, bool, double v) { placement2[i] = v; });
   double s10[3] = {0.0, 0.0, 0.0};  // Σ d1², Σ d2², Σ d1·d2 over positives
   double s01[3] = {0.0, 0.0, 0.0};  // the same over negatives

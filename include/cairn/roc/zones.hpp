@@ -1,6 +1,7 @@
-// Zones and the classifier refinement of seed 001 §6.2 / Table 1: samples carry a zone id (the seed's image row
-// bands); each zone gets its own β (cost rule, fixed, or "all positive") and an optional reject band of scores
-// left unclassified; the report compares a single β without refinement to the refined classifier.
+// Zones and the classifier refinement of Bonin-Font, Ortiz & Oliver (2010), "A visual navigation strategy based on
+// inverse perspective transformation" (§6.2, Table 1): samples carry a zone id (the paper's image row bands); each
+// zone gets its own β (cost rule, fixed, or "all positive") and an optional reject band of scores left
+// unclassified; the report compares a single β without refinement to the refined classifier.
 #pragma once
 
 #include <algorithm>
@@ -26,10 +27,10 @@
 namespace cairn {
 
 /// How a zone's β is set: by the cost rule FP + δ·FN on the zone's samples, to a fixed value, or so that every
-/// sample of the zone is positive (the seed's zone 3, above the horizon: "all points automatically obstacles").
+/// sample of the zone is positive (the paper's zone 3, above the horizon: "all points automatically obstacles").
 enum class ZoneThreshold { cost_optimal, fixed, all_positive };
 
-/// Scores with lower ≤ s ≤ upper are left unclassified (the seed: zone 1, 20 mm ≤ D ≤ 85 mm).
+/// Scores with lower ≤ s ≤ upper are left unclassified (the paper: zone 1, 20 mm ≤ D ≤ 85 mm).
 struct RejectBand {
   double lower = 0.0;
   double upper = 0.0;
@@ -43,13 +44,13 @@ struct ZoneRule {
 };
 
 struct ZoneOptions {
-  double delta = 0.5;                   // δ of the cost FP + δ·FN (the seed: 0.5)
+  double delta = 0.5;                   // δ of the cost FP + δ·FN, finite and ≥ 0 (the paper: 0.5)
   std::optional<double> single_beta{};  // β of the "unique β" columns; default: cost-optimal over all samples
   std::vector<ZoneRule> rules{};        // zones without a rule: cost-optimal β, no reject band
   ScoreDirection direction = ScoreDirection::higher_is_positive;
 };
 
-/// One row of the seed's Table 1 (counts are sums of weights when weighted). Rates use all the zone's
+/// One row of the paper's Table 1 (counts are sums of weights when weighted). Rates use all the zone's
 /// positives and negatives as denominators: an unclassified obstacle counts as missed, an unclassified ground
 /// point as no false positive.
 struct ZoneRow {
@@ -166,7 +167,6 @@ ZoneReport zone_report_impl(std::span<const S> scores, const LabelView<T>& label
   std::vector<S> zone_scores;
   std::vector<std::uint8_t> zone_labels;
   std::vector<double> zone_weights;
-  const bool higher = options.direction == ScoreDirection::higher_is_positive;
   for (std::size_t k = 0; k < z; ++k) {
     ZoneRow& row = report.zones[k];
     row.zone = ids[k];
@@ -187,12 +187,15 @@ ZoneReport zone_report_impl(std::span<const S> scores, const LabelView<T>& label
                                                   std::uint8_t{1}, false};
     const std::span<const S> zs(zone_scores);
     const std::span<const double> zw(zone_weights);
-    if constexpr (with_weights) {
-      row.single = confusion_from(zs, zone_label_view, zw, report.single_beta, options.direction);
-    } else {
-      row.single =
-          confusion_from(zs, zone_label_view, std::span<const NoWeights>{}, report.single_beta, options.direction);
-    }
+    // The zone's confusion counts at β, of the samples i with counted(i).
+    const auto zone_confusion = [&](double beta, auto counted) {
+      if constexpr (with_weights) {
+        return confusion_from(zs, zone_label_view, zw, beta, options.direction, counted);
+      } else {
+        return confusion_from(zs, zone_label_view, std::span<const NoWeights>{}, beta, options.direction, counted);
+      }
+    };
+    row.single = zone_confusion(report.single_beta, AllSamples{});
 
     const ZoneThreshold mode = rule ? rule->threshold : ZoneThreshold::cost_optimal;
     if (mode == ZoneThreshold::fixed) row.beta = rule->beta;
@@ -212,21 +215,17 @@ ZoneReport zone_report_impl(std::span<const S> scores, const LabelView<T>& label
       if (ranked.positives() > 0 && ranked.negatives() > 0) row.auc = auc_from_ranked(ranked, options.direction);
     }
 
-    // Refined: the reject band first, then the zone's β.
-    for (std::size_t i = 0; i < zone_scores.size(); ++i) {
-      const double w = with_weights ? zone_weights[i] : 1.0;
+    // Refined: the reject band first (its samples stay unclassified), then the zone's β.
+    const std::optional<RejectBand> band = rule ? rule->reject : std::nullopt;
+    const auto rejected = [&](std::size_t i) {
       const auto s = static_cast<double>(zone_scores[i]);
-      const bool positive = zone_labels[i] != 0;
-      if (rule && rule->reject && s >= rule->reject->lower && s <= rule->reject->upper) {
-        (positive ? row.unclassified_positives : row.unclassified_negatives) += w;
-        continue;
-      }
-      const bool predicted = higher ? s > row.beta : s < row.beta;
-      if (positive) {
-        (predicted ? row.refined.true_positives : row.refined.false_negatives) += w;
-      } else {
-        (predicted ? row.refined.false_positives : row.refined.true_negatives) += w;
-      }
+      return band && s >= band->lower && s <= band->upper;
+    };
+    row.refined = zone_confusion(row.beta, [&](std::size_t i) { return !rejected(i); });
+    for (std::size_t i = 0; i < zone_scores.size(); ++i) {
+      if (!rejected(i)) continue;
+      const double w = with_weights ? zone_weights[i] : 1.0;
+      (zone_labels[i] != 0 ? row.unclassified_positives : row.unclassified_negatives) += w;
     }
     finish_row(row);
   }
@@ -234,14 +233,8 @@ ZoneReport zone_report_impl(std::span<const S> scores, const LabelView<T>& label
   // Overall row: single β over all samples; refined = the zones' sums.
   ZoneRow& overall = report.overall;
   for (const ZoneRow& row : report.zones) {
-    overall.single.true_positives += row.single.true_positives;
-    overall.single.false_positives += row.single.false_positives;
-    overall.single.true_negatives += row.single.true_negatives;
-    overall.single.false_negatives += row.single.false_negatives;
-    overall.refined.true_positives += row.refined.true_positives;
-    overall.refined.false_positives += row.refined.false_positives;
-    overall.refined.true_negatives += row.refined.true_negatives;
-    overall.refined.false_negatives += row.refined.false_negatives;
+    overall.single += row.single;
+    overall.refined += row.refined;
     overall.unclassified_positives += row.unclassified_positives;
     overall.unclassified_negatives += row.unclassified_negatives;
   }
@@ -263,9 +256,9 @@ concept ZoneSequence =
 template <ScoreSequence S, LabelInput L, ZoneSequence Z>
 ZoneReport zone_report(const S& scores, const L& labels, const Z& zones, const ZoneOptions& options = {}) {
   const auto s = values_view(scores);
-  const auto l = detail::label_view(labels);
   const auto z = values_view(zones);
-  return detail::zone_report_impl(s.span(), l, z.span(), std::span<const detail::NoWeights>{}, options);
+  return detail::zone_report_impl(s.span(), detail::label_view(labels), z.span(), std::span<const detail::NoWeights>{},
+                                  options);
 }
 
 /// Weighted zone report: every count is a sum of weights.
@@ -273,10 +266,9 @@ template <ScoreSequence S, LabelInput L, ZoneSequence Z, WeightSequence W>
 ZoneReport zone_report(const S& scores, const L& labels, const Z& zones, const W& weights,
                        const ZoneOptions& options = {}) {
   const auto s = values_view(scores);
-  const auto l = detail::label_view(labels);
   const auto z = values_view(zones);
   const auto w = values_view(weights);
-  return detail::zone_report_impl(s.span(), l, z.span(), w.span(), options);
+  return detail::zone_report_impl(s.span(), detail::label_view(labels), z.span(), w.span(), options);
 }
 
 }  // namespace cairn

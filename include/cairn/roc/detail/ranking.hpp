@@ -334,3 +334,22 @@ constexpr double end_threshold(ScoreDirection direction) noexcept {
 }
 
 }  // namespace cairn::detail
+
+namespace cairn::detail {
+
+/// The opening every ROC entry point shares: `scores`, `labels` (and `weights`) seen as spans, checked as
+/// rank_samples does (messages name `function`; both classes required) and ranked. O(n).
+template <class S, class L>
+auto rank_input(std::string_view function, const S& scores, const L& labels) {
+  const auto s = values_view(scores);
+  return rank_samples(function, s.span(), label_view(labels), std::span<const NoWeights>{});
+}
+
+template <class S, class L, class W>
+auto rank_input(std::string_view function, const S& scores, const L& labels, const W& weights) {
+  const auto s = values_view(scores);
+  const auto w = values_view(weights);
+  return rank_samples(function, s.span(), label_view(labels), w.span());
+}
+
+}  // namespace cairn::detail
