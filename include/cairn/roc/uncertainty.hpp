@@ -1,6 +1,7 @@
 // Uncertainty of the AUC: Hanley & McNeil's (1982) standard error, DeLong, DeLong & Clarke-Pearson's (1988)
-// variance from placement values — computed in O(n log n) from one sort as in Sun & Xu (2014) — with its
-// normal confidence interval, and DeLong's paired test of two scores on the same samples.
+// variance from placement values — computed in O(n log n) from one sort as in Sun & Xu (2014) —, the normal
+// confidence intervals of both (ConfidenceInterval, the type bootstrap_auc_ci returns too), and DeLong's paired
+// test of two scores on the same samples.
 #pragma once
 
 #include <algorithm>
