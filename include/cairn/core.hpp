@@ -5,6 +5,7 @@
 #include "cairn/core/error.hpp"
 #include "cairn/core/math/normal.hpp"
 #include "cairn/core/metric.hpp"
+#include "cairn/core/optimize/nelder_mead.hpp"
 #include "cairn/core/parallel.hpp"
 #include "cairn/core/point.hpp"
 #include "cairn/core/point_set.hpp"
