@@ -22,17 +22,17 @@ const std::vector<cairn::SyntheticScene>& paper_scenes() {
   return scenes;
 }
 
-const cairn::TrainingScenes& paper_training(cairn::DensityKind density) {
-  static const cairn::TrainingScenes inverse_sum =
-      cairn::make_training_scenes(paper_scenes(), cairn::DensityKind::inverse_sum);
-  static const cairn::TrainingScenes sum_inverse =
-      cairn::make_training_scenes(paper_scenes(), cairn::DensityKind::sum_inverse);
+const cairn::DensityMstTrainingScenes& paper_training(cairn::DensityKind density) {
+  static const cairn::DensityMstTrainingScenes inverse_sum =
+      cairn::make_density_mst_training_scenes(paper_scenes(), cairn::DensityKind::inverse_sum);
+  static const cairn::DensityMstTrainingScenes sum_inverse =
+      cairn::make_density_mst_training_scenes(paper_scenes(), cairn::DensityKind::sum_inverse);
   return density == cairn::DensityKind::inverse_sum ? inverse_sum : sum_inverse;
 }
 
-std::size_t total_nodes(const cairn::TrainingScenes& scenes) {
+std::size_t total_nodes(const cairn::DensityMstTrainingScenes& scenes) {
   std::size_t n = 0;
-  for (const auto& tree : scenes.trees) n += tree.size();
+  for (const auto& tree : scenes.trees()) n += tree.size();
   return n;
 }
 
@@ -41,32 +41,34 @@ void BM_BuildTrainingTrees(benchmark::State& state) {
   const auto& scenes = paper_scenes();
   const cairn::Threads threads{static_cast<int>(state.range(0))};
   for (auto _ : state) {
-    auto training = cairn::make_training_scenes(scenes, cairn::DensityKind::inverse_sum, threads);
-    benchmark::DoNotOptimize(training.trees.data());
+    auto training = cairn::make_density_mst_training_scenes(scenes, cairn::DensityKind::inverse_sum, threads);
+    benchmark::DoNotOptimize(training.trees().data());
   }
   state.counters["scenes/s"] =
       benchmark::Counter(static_cast<double>(scenes.size()), benchmark::Counter::kIsIterationInvariantRate);
 }
 BENCHMARK(BM_BuildTrainingTrees)->Arg(1)->Arg(2)->ArgName("threads")->Unit(benchmark::kMillisecond)->UseRealTime();
 
-const cairn::TrainingScenes& large_training() {
-  static const cairn::TrainingScenes scenes = [] {
+const cairn::DensityMstTrainingScenes& large_training() {
+  static const cairn::DensityMstTrainingScenes scenes = [] {
     cairn::SceneOptions options;
     options.spatial = true;
     options.features_per_scene = 1200;
-    return cairn::make_training_scenes(cairn::generate_scenes(cairn::ObjectCatalogue::paper_like(), 80, options, 1003));
+    return cairn::make_density_mst_training_scenes(
+        cairn::generate_scenes(cairn::ObjectCatalogue::paper_like(), 80, options, 1003));
   }();
   return scenes;
 }
 
 /// One objective evaluation: re-prune all 80 prepared trees with one parameter set and count the clusters.
-/// Arguments: threads, parallel grain (TrainingOptions::block_nodes), scene size (300 = the paper's, or 1200).
+/// Arguments: threads, parallel grain (DensityMstTrainingOptions::block_nodes), scene size (300 = the paper's, or
+/// 1200).
 void BM_TrainingEvaluation(benchmark::State& state) {
   const auto& training = state.range(2) == 300 ? paper_training(cairn::DensityKind::inverse_sum) : large_training();
-  cairn::detail::SceneScorer scorer(training, static_cast<int>(state.range(0)), "bench",
-                                    static_cast<std::size_t>(state.range(1)));
+  auto scorer = cairn::detail::training_scorer(training, static_cast<int>(state.range(0)),
+                                               static_cast<std::size_t>(state.range(1)));
   const cairn::DensityMstParameters p;
-  for (auto _ : state) benchmark::DoNotOptimize(scorer.evaluate(p, cairn::TrainingObjective::object_count));
+  for (auto _ : state) benchmark::DoNotOptimize(scorer.evaluate(p, false).mean_count_error);
   state.counters["evaluations/s"] = benchmark::Counter(1.0, benchmark::Counter::kIsIterationInvariantRate);
   state.counters["nodes/s"] =
       benchmark::Counter(static_cast<double>(total_nodes(training)), benchmark::Counter::kIsIterationInvariantRate);
@@ -85,9 +87,9 @@ BENCHMARK(BM_TrainingEvaluation)
 /// per scene.
 void BM_TrainingEvaluationAri(benchmark::State& state) {
   const auto& training = paper_training(cairn::DensityKind::inverse_sum);
-  cairn::detail::SceneScorer scorer(training, 1, "bench");
+  auto scorer = cairn::detail::training_scorer(training, 1, cairn::detail::density_mst_training_block_nodes);
   const cairn::DensityMstParameters p;
-  for (auto _ : state) benchmark::DoNotOptimize(scorer.evaluate(p, cairn::TrainingObjective::adjusted_rand));
+  for (auto _ : state) benchmark::DoNotOptimize(scorer.evaluate(p, true).mean_adjusted_rand);
   state.counters["evaluations/s"] = benchmark::Counter(1.0, benchmark::Counter::kIsIterationInvariantRate);
 }
 BENCHMARK(BM_TrainingEvaluationAri)->Unit(benchmark::kMicrosecond);
@@ -99,8 +101,8 @@ void BM_TrainingEvaluationViaPrune(benchmark::State& state) {
   for (auto _ : state) {
     std::size_t error = 0;
     for (std::size_t s = 0; s < training.size(); ++s) {
-      const std::size_t found = cairn::prune(training.trees[s], p).cluster_count;
-      const std::size_t e = training.expected_counts[s];
+      const std::size_t found = cairn::prune(training.trees()[s], p).cluster_count;
+      const std::size_t e = training.expected_counts()[s];
       error += found > e ? found - e : e - found;
     }
     benchmark::DoNotOptimize(error);
@@ -113,13 +115,13 @@ BENCHMARK(BM_TrainingEvaluationViaPrune)->Unit(benchmark::kMicrosecond);
 void BM_TrainingRun(benchmark::State& state) {
   const auto density = state.range(1) == 0 ? cairn::DensityKind::inverse_sum : cairn::DensityKind::sum_inverse;
   const auto& training = paper_training(density);
-  cairn::TrainingOptions options;
+  cairn::DensityMstTrainingOptions options;
   options.seed = 1;
   options.threads = cairn::Threads{static_cast<int>(state.range(0))};
   std::size_t evaluations = 0;
   double error = 0.0;
   for (auto _ : state) {
-    const auto result = cairn::train(training, options);
+    const auto result = cairn::train_density_mst(training, options);
     evaluations = result.evaluations;
     error = result.training_error;
     benchmark::DoNotOptimize(result.parameters.C1);

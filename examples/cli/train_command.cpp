@@ -1,5 +1,5 @@
 // `cairn train`: train the density-MST clusterer's seven parameters from the number of objects in each scene
-// (Mundhenk et al. 2004 §2.3). Points come as one CSV with a scene column; counts as a CSV scene,count.
+// (Mundhenk et al. 2004, §2.3). Points come as one CSV with a scene column; counts as a CSV scene,count.
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
@@ -48,8 +48,8 @@ struct TrainCommandOptions {
 /// A scene id: an integer value of the scene column (exact in a double).
 long long scene_id(double value, const std::string& file, const std::string& column, std::size_t row) {
   if (!(std::abs(value) < 9007199254740992.0) || value != std::floor(value)) {
-    cairn::detail::throw_invalid("cairn train", file + " data row " + std::to_string(row + 1) + " column " + column,
-                                 value, "a scene id must be an integer");
+    cairn::throw_invalid_input("cairn train", file + " data row " + std::to_string(row + 1) + " column " + column,
+                               value, "a scene id must be an integer");
   }
   return static_cast<long long>(value);
 }
@@ -90,7 +90,7 @@ SceneFile read_scene_file(const std::string& path, const TrainCommandOptions& o)
       if (label_col < table.cols) {
         const double v = table(rows[i], label_col);
         if (!(v >= 0.0 && v < 9007199254740992.0) || v != std::floor(v)) {
-          cairn::detail::throw_invalid(
+          cairn::throw_invalid_input(
               "cairn train", path + " data row " + std::to_string(rows[i] + 1) + " column " + table.names[label_col], v,
               "a label must be a non-negative integer");
         }
@@ -112,8 +112,8 @@ std::vector<std::size_t> read_counts(const std::string& path, const SceneFile& s
       if (table.names[c] == name) return c;
     }
     if (table.has_header || fallback >= table.cols) {
-      cairn::detail::throw_invalid("cairn train", path, std::string("has no column \"") + name + "\"",
-                                   "the counts file needs columns scene,count");
+      cairn::throw_invalid_input("cairn train", path, std::string("has no column \"") + name + "\"",
+                                 "the counts file needs columns scene,count");
     }
     return fallback;
   };
@@ -124,36 +124,39 @@ std::vector<std::size_t> read_counts(const std::string& path, const SceneFile& s
     const long long id = scene_id(table(r, scene_col), path, "scene", r);
     const double v = table(r, count_col);
     if (!(v >= 1.0 && v < 9007199254740992.0) || v != std::floor(v)) {
-      cairn::detail::throw_invalid("cairn train", path + " data row " + std::to_string(r + 1) + " column count", v,
-                                   "an object count must be an integer >= 1");
+      cairn::throw_invalid_input("cairn train", path + " data row " + std::to_string(r + 1) + " column count", v,
+                                 "an object count must be an integer >= 1");
     }
     if (!count_of.emplace(id, static_cast<std::size_t>(v)).second) {
-      cairn::detail::throw_invalid("cairn train", path + " scene", id, "appears twice");
+      cairn::throw_invalid_input("cairn train", path + " scene", id, "appears twice");
     }
   }
   std::vector<std::size_t> counts;
   for (const long long id : scenes.ids) {
     const auto it = count_of.find(id);
     if (it == count_of.end())
-      cairn::detail::throw_invalid("cairn train", path + " scene", id, "has no count (the points file has it)");
+      cairn::throw_invalid_input("cairn train", path + " scene", id, "has no count (the points file has it)");
     counts.push_back(it->second);
     count_of.erase(it);
   }
   if (!count_of.empty()) {
-    cairn::detail::throw_invalid("cairn train", path + " scene", count_of.begin()->first,
-                                 "has a count but no points in the points file");
+    cairn::throw_invalid_input("cairn train", path + " scene", count_of.begin()->first,
+                               "has a count but no points in the points file");
   }
   return counts;
 }
 
-cairn::TrainingScenes prepare(const SceneFile& file, const std::vector<std::size_t>& counts, cairn::DensityKind kind,
-                              int threads) {
-  auto scenes = cairn::make_training_scenes(file.points, counts, kind, cairn::Euclidean{}, cairn::Threads{threads});
-  scenes.labels = file.labels;
-  return scenes;
+cairn::DensityMstTrainingScenes prepare(const SceneFile& file, const std::vector<std::size_t>& counts,
+                                        cairn::DensityKind kind, int threads) {
+  if (file.labels.empty()) {
+    return cairn::make_density_mst_training_scenes(file.points, counts, kind, cairn::Euclidean{},
+                                                   cairn::Threads{threads});
+  }
+  return cairn::make_density_mst_training_scenes(file.points, counts, file.labels, kind, cairn::Euclidean{},
+                                                 cairn::Threads{threads});
 }
 
-nlohmann::json score_json(const cairn::TrainingScore& score, std::size_t scene_count) {
+nlohmann::json score_json(const cairn::DensityMstTrainingScore& score, std::size_t scene_count) {
   nlohmann::json out{{"mean_count_error", score.mean_count_error},
                      {"exact_count_scenes", score.exact_count_scenes},
                      {"scenes", scene_count}};
@@ -165,32 +168,32 @@ void run_train(const TrainCommandOptions& o) {
   const auto start = std::chrono::steady_clock::now();
   const auto kind = cairn::parse_density_kind(o.density, "cairn train");
   if (o.validation.empty() != o.validation_counts.empty()) {
-    cairn::detail::throw_invalid("cairn train", o.validation.empty() ? "--validation-counts" : "--validation",
-                                 "needs the other of --validation / --validation-counts");
+    cairn::throw_invalid_input("cairn train", o.validation.empty() ? "--validation-counts" : "--validation",
+                               "needs the other of --validation / --validation-counts");
   }
-  cairn::TrainingOptions options;
+  cairn::DensityMstTrainingOptions options;
   if (o.objective == "count") {
-    options.objective = cairn::TrainingObjective::object_count;
+    options.objective = cairn::DensityMstTrainingObjective::object_count;
   } else if (o.objective == "ari") {
     if (o.label_column.empty()) {
-      cairn::detail::throw_invalid("cairn train", "--objective", o.objective, "needs --label-column");
+      cairn::throw_invalid_input("cairn train", "--objective", o.objective, "needs --label-column");
     }
-    options.objective = cairn::TrainingObjective::adjusted_rand;
+    options.objective = cairn::DensityMstTrainingObjective::adjusted_rand;
   } else {
-    cairn::detail::throw_invalid("cairn train", "--objective", o.objective, "must be count or ari");
+    cairn::throw_invalid_input("cairn train", "--objective", o.objective, "must be count or ari");
   }
   const SceneFile training_file = read_scene_file(o.input, o);
   std::optional<SceneFile> validation_file;
   const auto training_counts = read_counts(o.counts, training_file);
   const auto training = prepare(training_file, training_counts, kind, o.threads);
-  std::optional<cairn::TrainingScenes> validation;
+  std::optional<cairn::DensityMstTrainingScenes> validation;
   std::size_t validation_scenes = 0;
   if (!o.validation.empty()) {
     validation_file = read_scene_file(o.validation, o);
     const SceneFile& file = *validation_file;
     if (file.dimension != training_file.dimension) {
-      cairn::detail::throw_invalid("cairn train", o.validation + " feature columns", file.dimension,
-                                   "must equal the training file's " + std::to_string(training_file.dimension));
+      cairn::throw_invalid_input("cairn train", o.validation + " feature columns", file.dimension,
+                                 "must equal the training file's " + std::to_string(training_file.dimension));
     }
     validation = prepare(file, read_counts(o.validation_counts, file), kind, o.threads);
     validation_scenes = file.ids.size();
@@ -203,7 +206,7 @@ void run_train(const TrainCommandOptions& o) {
   options.threads = cairn::Threads{o.threads};
   double reported = std::numeric_limits<double>::infinity();
   if (!o.quiet) {
-    options.progress = [&reported](const cairn::TrainingProgress& p) {
+    options.progress = [&reported](const cairn::DensityMstTrainingProgress& p) {
       if (p.best_error < reported || p.iteration % 100 == 0) {
         std::cerr << "cairn train: iteration " << p.iteration << ", evaluations " << p.evaluations << ", run "
                   << p.restart << ", best error " << p.best_error << "\n";
@@ -212,7 +215,8 @@ void run_train(const TrainCommandOptions& o) {
     };
   }
   const auto train_start = std::chrono::steady_clock::now();
-  const auto result = validation ? cairn::train(training, *validation, options) : cairn::train(training, options);
+  const auto result = validation ? cairn::train_density_mst(training, *validation, options)
+                                 : cairn::train_density_mst(training, options);
   const double train_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - train_start).count();
   if (!o.output.empty()) cairn::cli::write_density_mst_parameters(o.output, result.parameters);
   if (!o.scene_output.empty()) {
@@ -220,16 +224,16 @@ void run_train(const TrainCommandOptions& o) {
     cairn::io::CsvWriter w(file);
     w.header({"set", "scene", "expected", "found"});
     for (std::size_t s = 0; s < training_file.ids.size(); ++s) {
-      w.row("training", training_file.ids[s], training.expected_counts[s], result.training.clusters_found[s]);
+      w.row("training", training_file.ids[s], training.expected_counts()[s], result.training.clusters_found[s]);
     }
     if (validation) {
       for (std::size_t s = 0; s < validation_file->ids.size(); ++s) {
-        w.row("validation", validation_file->ids[s], validation->expected_counts[s],
+        w.row("validation", validation_file->ids[s], validation->expected_counts()[s],
               result.validation->clusters_found[s]);
       }
     }
     w.flush();
-    if (!file) cairn::detail::throw_invalid("cairn train", "--scene-output", o.scene_output, "could not be written");
+    if (!file) cairn::throw_invalid_input("cairn train", "--scene-output", o.scene_output, "could not be written");
   }
 
   nlohmann::json summary{{"input", o.input},

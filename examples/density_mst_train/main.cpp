@@ -51,7 +51,7 @@ void write_scenes(const std::filesystem::path& directory, const std::string& nam
   }
 }
 
-void print_score(const char* name, const cairn::TrainingScore& score, std::size_t scenes) {
+void print_score(const char* name, const cairn::DensityMstTrainingScore& score, std::size_t scenes) {
   std::cout << std::left << std::setw(11) << name << " mean |clusters - objects| = " << std::fixed
             << std::setprecision(3) << score.mean_count_error << ", exact count in " << score.exact_count_scenes << "/"
             << scenes << " scenes, mean ARI = " << score.mean_adjusted_rand << "\n";
@@ -97,24 +97,24 @@ int main(int argc, char** argv) {
 
   // One density tree per scene, built once; training only re-prunes them.
   const auto start = std::chrono::steady_clock::now();
-  const auto training = cairn::make_training_scenes(training_scenes, density);
-  const auto validation = cairn::make_training_scenes(validation_scenes, density);
+  const auto training = cairn::make_density_mst_training_scenes(training_scenes, density);
+  const auto validation = cairn::make_density_mst_training_scenes(validation_scenes, density);
   const double tree_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::cout << training.size() << " training and " << validation.size() << " validation scenes ("
             << training_scenes.front().points.cols() << " dims, density " << cairn::to_string(density) << "), trees in "
             << std::setprecision(3) << tree_seconds << " s\n";
 
   // Train from the counts alone (the labels are only used to report ARI).
-  cairn::TrainingOptions train_options;
+  cairn::DensityMstTrainingOptions train_options;
   train_options.seed = seed;
-  train_options.progress = [](const cairn::TrainingProgress& p) {
+  train_options.progress = [](const cairn::DensityMstTrainingProgress& p) {
     if (p.iteration % 100 == 0) {
       std::cout << "  iteration " << p.iteration << ": " << p.evaluations << " evaluations, best error " << p.best_error
                 << "\n";
     }
   };
   const auto train_start = std::chrono::steady_clock::now();
-  const auto result = cairn::train(training, validation, train_options);
+  const auto result = cairn::train_density_mst(training, validation, train_options);
   const double train_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - train_start).count();
   const auto& p = result.parameters;
   std::cout << "trained in " << train_seconds << " s (" << result.evaluations << " evaluations, " << result.restarts
@@ -127,7 +127,7 @@ int main(int argc, char** argv) {
   // What happened to each validation object (a cluster is a part of an object when it holds >= 20 % of it).
   cairn::SegmentationCounts outcomes;
   for (std::size_t s = 0; s < validation.size(); ++s) {
-    const auto clustering = cairn::prune(validation.trees[s], p);
+    const auto clustering = cairn::prune(validation.trees()[s], p);
     outcomes += cairn::count_segmentation_outcomes(validation_scenes[s].labels, clustering.labels);
   }
   std::cout << "validation objects: " << outcomes.total() << ", segmented exactly " << outcomes.exact

@@ -78,7 +78,7 @@ std::string mean_sd(const std::vector<double>& values, int digits = 3) {
 // ---- synthetic scenes ------------------------------------------------------------------------------
 
 struct SyntheticRun {
-  cairn::TrainingResult result;
+  cairn::DensityMstTrainingResult result;
   cairn::SegmentationCounts outcomes;                      // validation objects
   std::array<std::array<std::size_t, 4>, 8> per_object{};  // [catalogue object][outcome]
   cairn::SegmentationCounts unshifted_outcomes;            // same parameters, validation scenes without the shift
@@ -90,11 +90,11 @@ struct SyntheticRun {
 
 constexpr std::array<double, 3> part_shares{0.1, 0.2, 0.3};
 
-void add_outcomes(const cairn::TrainingScenes& scenes, const std::vector<cairn::SyntheticScene>& generated,
+void add_outcomes(const cairn::DensityMstTrainingScenes& scenes, const std::vector<cairn::SyntheticScene>& generated,
                   const cairn::DensityMstParameters& p, cairn::SegmentationCounts& total,
                   std::array<std::array<std::size_t, 4>, 8>* per_object, double part_share = 0.2) {
   for (std::size_t s = 0; s < scenes.size(); ++s) {
-    const auto clustering = cairn::prune(scenes.trees[s], p);
+    const auto clustering = cairn::prune(scenes.trees()[s], p);
     const auto table = cairn::contingency_table(generated[s].labels, clustering.labels);
     const auto outcomes = cairn::segmentation_outcomes(table, {.part_share = part_share});
     for (std::size_t o = 0; o < outcomes.size(); ++o) {
@@ -129,24 +129,24 @@ SyntheticRun run_synthetic(bool spatial, cairn::DensityKind density, std::size_t
   const auto validation_scenes = cairn::generate_scenes(catalogue, 83, options, base + 2);
   const auto unshifted_scenes = cairn::generate_scenes(catalogue, 83, unshifted_options, base + 2);
   const cairn::Threads threads{settings.threads};
-  const auto training = cairn::make_training_scenes(training_scenes, density, threads);
-  const auto validation = cairn::make_training_scenes(validation_scenes, density, threads);
-  const auto unshifted = cairn::make_training_scenes(unshifted_scenes, density, threads);
+  const auto training = cairn::make_density_mst_training_scenes(training_scenes, density, threads);
+  const auto validation = cairn::make_density_mst_training_scenes(validation_scenes, density, threads);
+  const auto unshifted = cairn::make_density_mst_training_scenes(unshifted_scenes, density, threads);
 
   SyntheticRun run;
-  cairn::TrainingOptions train_options;
+  cairn::DensityMstTrainingOptions train_options;
   train_options.seed = replicate + 1;
   train_options.max_evaluations = settings.max_evaluations;
   train_options.threads = threads;
   const auto start = std::chrono::steady_clock::now();
-  run.result = cairn::train(training, validation, train_options);
+  run.result = cairn::train_density_mst(training, validation, train_options);
   run.seconds = seconds_since(start);
   add_outcomes(validation, validation_scenes, run.result.parameters, run.outcomes, &run.per_object);
   add_outcomes(unshifted, unshifted_scenes, run.result.parameters, run.unshifted_outcomes, nullptr);
   for (std::size_t k = 0; k < part_shares.size(); ++k) {
     add_outcomes(validation, validation_scenes, run.result.parameters, run.by_share[k], nullptr, part_shares[k]);
   }
-  const auto unshifted_score = cairn::evaluate_parameters(unshifted, run.result.parameters, threads);
+  const auto unshifted_score = cairn::evaluate_density_mst_parameters(unshifted, run.result.parameters, threads);
   run.unshifted_ari = unshifted_score.mean_adjusted_rand;
   run.unshifted_count_error = unshifted_score.mean_count_error;
   return run;
@@ -287,32 +287,32 @@ RealResult run_real(const Matrix& x, const std::vector<std::size_t>& labels, cai
                     const Settings& settings) {
   const std::vector<Matrix> scenes{x};
   const std::vector<std::vector<std::size_t>> scene_labels{labels};
-  const auto training = cairn::make_labelled_training_scenes(scenes, scene_labels, density, cairn::Euclidean{},
-                                                             cairn::Threads{settings.threads});
+  const auto training = cairn::make_labelled_density_mst_training_scenes(
+      scenes, scene_labels, density, cairn::Euclidean{}, cairn::Threads{settings.threads});
   RealResult r;
   for (std::size_t seed = 1; seed <= settings.seeds; ++seed) {
-    cairn::TrainingOptions options;
+    cairn::DensityMstTrainingOptions options;
     options.seed = seed;
     options.max_evaluations = settings.max_evaluations;
     options.threads = cairn::Threads{settings.threads};
     const auto start = std::chrono::steady_clock::now();
-    const auto result = cairn::train(training, options);
+    const auto result = cairn::train_density_mst(training, options);
     r.seconds.push_back(seconds_since(start));
     r.evaluations.push_back(static_cast<double>(result.evaluations));
     r.ari_count.push_back(result.training.mean_adjusted_rand);
     r.clusters_count.push_back(static_cast<double>(result.training.clusters_found[0]));
   }
-  cairn::TrainingOptions options;
+  cairn::DensityMstTrainingOptions options;
   options.seed = 1;
   options.max_evaluations = settings.max_evaluations;
-  options.objective = cairn::TrainingObjective::adjusted_rand;
+  options.objective = cairn::DensityMstTrainingObjective::adjusted_rand;
   options.threads = cairn::Threads{settings.threads};
-  const auto labelled = cairn::train(training, options);
+  const auto labelled = cairn::train_density_mst(training, options);
   r.ari_labels = labelled.training.mean_adjusted_rand;
   r.clusters_labels = labelled.training.clusters_found[0];
   cairn::DensityMstParameters defaults;
   defaults.density = density;
-  const auto score = cairn::evaluate_parameters(training, defaults);
+  const auto score = cairn::evaluate_density_mst_parameters(training, defaults);
   r.ari_default = score.mean_adjusted_rand;
   r.clusters_default = score.clusters_found[0];
   return r;
@@ -513,7 +513,7 @@ paper's error, the mean |clusters − objects| per scene.
       << " evaluations at most; the search stops at the first parameter set that finds exactly that many clusters). "
          "The ARI of that clustering against the classes is reported as the mean and [min, max] over the seeds. For "
          "reference: the ARI of the library's default parameters (untrained), and of parameters trained on the labels "
-         "themselves (`TrainingObjective::adjusted_rand`, seed 1 — an upper reference, not a fair score). "
+         "themselves (`DensityMstTrainingObjective::adjusted_rand`, seed 1 — an upper reference, not a fair score). "
          "*Standardised* = every column to zero mean and unit variance. Files read from `"
       << settings.sklearn_dir << "` (Debian's python3-sklearn 1.2.1).\n\n";
   out << "| data set | n × d | classes | features | density | ARI, trained on the count | clusters found | ARI, "
