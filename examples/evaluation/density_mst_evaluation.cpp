@@ -381,7 +381,7 @@ For each density policy (`inverse_sum` — the paper's eq. 1.1 — and `sum_inve
 replicate r = 1…)"
       << settings.replicates
       << R"(: 80 training scenes (seed 1000r + 1, training condition) and 83 validation scenes (seed 1000r + 2, validation
-condition) are generated; one density tree per scene is built once; `cairn::train` searches the seven parameters
+condition) are generated; one density tree per scene is built once; `cairn::train_density_mst` searches the seven parameters
 (C1, K1, L1, C2, K2, L2, min_members; 2 passes) minimising the mean |clusters found − objects expected| over the
 training scenes — **counts only, no labels** — with seed r and )"
       << settings.max_evaluations << R"( evaluations (Nelder–Mead with seeded restarts, see docs/density_mst.md); the
@@ -508,7 +508,7 @@ paper's error, the mean |clusters − objects| per scene.
                               {"breast cancer", settings.sklearn_dir + "/breast_cancer.csv"}};
   if (!settings.digits.empty()) sources.push_back({"digits", settings.digits});
   out << "\n## Real data sets (scikit-learn's bundled CSV files)\n\n"
-      << "Each data set is one scene; `cairn::train` gets only its number of classes as the expected count ("
+      << "Each data set is one scene; `cairn::train_density_mst` gets only its number of classes as the expected count ("
       << settings.seeds << " seeds, " << settings.max_evaluations
       << " evaluations at most; the search stops at the first parameter set that finds exactly that many clusters). "
          "The ARI of that clustering against the classes is reported as the mean and [min, max] over the seeds. For "
