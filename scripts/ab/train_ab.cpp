@@ -1,6 +1,6 @@
 // Driver for scripts/ab/run.sh: one density-MST training run (80 paper-like scenes of 300 features, spatial, the
 // default 1500 evaluations, seed 1, one thread) by revision A and by revision B, alternated (each going first in turn),
-// both density policies; prints the minimum and median wall time of each, how often B was faster, and whether both
+// both density policies; prints the minimum and median CPU time of each, how often B was faster, and whether both
 // visited the same search (same parameters, error, evaluations, iterations and runs). A is a revision before the
 // training API was renamed (cairn::train), B one after (cairn::train_density_mst):
 //   scripts/ab/run.sh b8ba666 HEAD scripts/ab/train_ab.cpp
@@ -9,15 +9,22 @@
 #include <cairn_b/cluster/train.hpp>
 #include <cairn_b/datasets/synthetic_scenes.hpp>
 #include <algorithm>
-#include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <vector>
 
+double cpu_now() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+/// Process CPU time of f() in seconds: on a shared machine it drifts far less than wall time (one thread).
 template <class F>
 double seconds(F&& f) {
-  const auto t = std::chrono::steady_clock::now();
+  const double t = cpu_now();
   f();
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+  return cpu_now() - t;
 }
 
 double median(std::vector<double> v) {
