@@ -44,6 +44,30 @@ struct checked_training_scenes_t {
   explicit checked_training_scenes_t() = default;
 };
 inline constexpr checked_training_scenes_t checked_training_scenes{};
+
+/// Expected counts: one per scene, each >= 1. Messages name `counts_name` and `scenes_name`.
+inline void check_training_counts(std::string_view function, std::string_view counts_name,
+                                  std::span<const std::size_t> counts, std::string_view scenes_name,
+                                  std::size_t scenes) {
+  require_same_size(function, counts_name, counts.size(), scenes_name, scenes);
+  for (std::size_t s = 0; s < scenes; ++s) {
+    if (counts[s] == 0) {
+      throw_invalid(function, std::string(counts_name) + "[" + std::to_string(s) + "]", 0,
+                    "must be >= 1 (a clustering has at least one cluster)");
+    }
+  }
+}
+
+/// Labels: one labelling per scene, labels[s].size() = points_of(s).
+template <class PointsOf>
+void check_training_labels(std::string_view function, std::string_view scenes_name, std::size_t scenes,
+                           const std::vector<std::vector<std::size_t>>& labels, PointsOf points_of) {
+  require_same_size(function, "labels", labels.size(), scenes_name, scenes);
+  for (std::size_t s = 0; s < scenes; ++s) {
+    require_same_size(function, "labels[" + std::to_string(s) + "]", labels[s].size(),
+                      std::string(scenes_name) + "[" + std::to_string(s) + "]", points_of(s));
+  }
+}
 }  // namespace detail
 
 /// Scenes prepared for training: one density tree per scene (built once, with one density policy), the number
@@ -65,8 +89,11 @@ class DensityMstTrainingScenes {
         density_(density) {
     constexpr std::string_view function = "cairn::DensityMstTrainingScenes";
     if (trees_.empty()) detail::throw_invalid(function, "trees", "must not be empty (no scenes)");
-    check_counts_and_labels(function, "expected_counts", expected_counts_, "trees", trees_.size(), labels_,
-                            [this](std::size_t s) { return trees_[s].size(); });
+    detail::check_training_counts(function, "expected_counts", expected_counts_, "trees", trees_.size());
+    if (!labels_.empty()) {
+      detail::check_training_labels(function, "trees", trees_.size(), labels_,
+                                    [this](std::size_t s) { return trees_[s].size(); });
+    }
     if (density_ != DensityKind::inverse_sum && density_ != DensityKind::sum_inverse) {
       detail::throw_invalid(function, "density", static_cast<int>(density_), "is not a DensityKind");
     }
@@ -91,35 +118,6 @@ class DensityMstTrainingScenes {
   [[nodiscard]] DensityKind density() const noexcept { return density_; }
   [[nodiscard]] std::size_t size() const noexcept { return trees_.size(); }
   [[nodiscard]] bool labelled() const noexcept { return !labels_.empty(); }
-
-  /// The checks shared with the make_* functions: counts one per scene and >= 1; labels empty or one per scene
-  /// of the scene's size (`points_of(s)`). Messages name `counts_name`, `scenes_name` and "labels".
-  template <class PointsOf>
-  static void check_counts_and_labels(std::string_view function, std::string_view counts_name,
-                                      std::span<const std::size_t> counts, std::string_view scenes_name,
-                                      std::size_t scenes, const std::vector<std::vector<std::size_t>>& labels,
-                                      PointsOf points_of) {
-    detail::require_same_size(function, counts_name, counts.size(), scenes_name, scenes);
-    for (std::size_t s = 0; s < scenes; ++s) {
-      if (counts[s] == 0) {
-        detail::throw_invalid(function, std::string(counts_name) + "[" + std::to_string(s) + "]", 0,
-                              "must be >= 1 (a clustering has at least one cluster)");
-      }
-    }
-    check_labels(function, scenes_name, scenes, labels, points_of);
-  }
-
-  /// Labels empty, or one per scene with labels[s].size() = points_of(s).
-  template <class PointsOf>
-  static void check_labels(std::string_view function, std::string_view scenes_name, std::size_t scenes,
-                           const std::vector<std::vector<std::size_t>>& labels, PointsOf points_of) {
-    if (labels.empty()) return;
-    detail::require_same_size(function, "labels", labels.size(), scenes_name, scenes);
-    for (std::size_t s = 0; s < scenes; ++s) {
-      detail::require_same_size(function, "labels[" + std::to_string(s) + "]", labels[s].size(),
-                                std::string(scenes_name) + "[" + std::to_string(s) + "]", points_of(s));
-    }
-  }
 
  private:
   std::vector<DensityTree> trees_;
@@ -286,8 +284,7 @@ DensityMstTrainingScenes make_density_mst_training_scenes(const Scenes& scenes,
                                                           Metric metric = {}, Threads threads = {}) {
   constexpr std::string_view function = "cairn::make_density_mst_training_scenes";
   const std::size_t count = detail::scene_count(function, scenes);
-  DensityMstTrainingScenes::check_counts_and_labels(function, "expected_counts", expected_counts, "scenes", count, {},
-                                                    [](std::size_t) { return std::size_t{0}; });
+  detail::check_training_counts(function, "expected_counts", expected_counts, "scenes", count);
   return detail::build_training_scenes(scenes, {expected_counts.begin(), expected_counts.end()}, {}, density, metric,
                                        threads);
 }
@@ -303,10 +300,9 @@ DensityMstTrainingScenes make_density_mst_training_scenes(const Scenes& scenes,
                                                           Metric metric = {}, Threads threads = {}) {
   constexpr std::string_view function = "cairn::make_density_mst_training_scenes";
   const std::size_t count = detail::scene_count(function, scenes);
-  detail::require_same_size(function, "labels", labels.size(), "scenes", count);
-  DensityMstTrainingScenes::check_counts_and_labels(
-      function, "expected_counts", expected_counts, "scenes", count, labels,
-      [&](std::size_t s) { return cairn::points(detail::range_element(scenes, s)).size(); });
+  detail::check_training_counts(function, "expected_counts", expected_counts, "scenes", count);
+  detail::check_training_labels(function, "scenes", count, labels,
+                                [&](std::size_t s) { return cairn::points(detail::range_element(scenes, s)).size(); });
   return detail::build_training_scenes(scenes, {expected_counts.begin(), expected_counts.end()}, labels, density,
                                        metric, threads);
 }
@@ -321,10 +317,8 @@ DensityMstTrainingScenes make_labelled_density_mst_training_scenes(const Scenes&
                                                                    Metric metric = {}, Threads threads = {}) {
   constexpr std::string_view function = "cairn::make_labelled_density_mst_training_scenes";
   const std::size_t count = detail::scene_count(function, scenes);
-  detail::require_same_size(function, "labels", labels.size(), "scenes", count);
-  DensityMstTrainingScenes::check_labels(function, "scenes", count, labels, [&](std::size_t s) {
-    return cairn::points(detail::range_element(scenes, s)).size();
-  });
+  detail::check_training_labels(function, "scenes", count, labels,
+                                [&](std::size_t s) { return cairn::points(detail::range_element(scenes, s)).size(); });
   std::vector<std::size_t> counts(count);
   for (std::size_t s = 0; s < count; ++s) {
     std::vector<std::size_t> distinct = labels[s];
