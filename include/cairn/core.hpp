@@ -8,6 +8,7 @@
 #include "cairn/core/math/special.hpp"
 #include "cairn/core/math/sum.hpp"
 #include "cairn/core/metric.hpp"
+#include "cairn/core/optimize/nelder_mead.hpp"
 #include "cairn/core/parallel.hpp"
 #include "cairn/core/point.hpp"
 #include "cairn/core/point_set.hpp"
