@@ -61,7 +61,8 @@ struct OracleResult {
   std::vector<int> cut_pass;
 };
 
-/// DESIGN §3.1 items 4–6 written as literally as possible: recursive post-order over explicit children lists
+/// The pruning rules of Mundhenk et al. 2004 (§2.2) as literally as possible: recursive post-order over explicit
+/// children lists
 /// (children in index order), component member lists, statistics from the member lists.
 OracleResult oracle_prune(const cairn::DensityTree& tree, const cairn::DensityMstParameters& p) {
   const std::size_t n = tree.parent.size();
@@ -323,8 +324,10 @@ TEST_CASE("re_prune is rejected before fit and for another density", "[density_m
                     Catch::Contains("re_prune") && Catch::Contains("fit() has not been called"));
   CHECK_THROWS_WITH(clusterer.predict(std::array<double, 2>{0, 0}), Catch::Contains("fit() has not been called"));
   clusterer.fit(blobs(1, 20, 2, 2));
+  // The density is the clusterer's policy (InverseSum here): parameters naming another one are rejected.
   CHECK_THROWS_WITH(clusterer.re_prune({.density = cairn::DensityKind::sum_inverse}),
-                    Catch::Contains("parameters.density = sum_inverse") && Catch::Contains("call fit()"));
+                    Catch::Contains("parameters.density = sum_inverse") &&
+                        Catch::Contains("differs from the clusterer's density policy inverse_sum"));
   CHECK_THROWS_WITH(clusterer.re_prune({.passes = -1}), Catch::Contains("parameters.passes = -1"));
   CHECK_THROWS_WITH(clusterer.fit(Eigen::MatrixXd(0, 2)), Catch::Contains("points.size() = 0"));
   Eigen::MatrixXd bad = blobs(1, 5, 2, 1);

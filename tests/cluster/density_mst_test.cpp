@@ -1,4 +1,4 @@
-// Density-MST pruning (Mundhenk et al. 2004, §2.2; DESIGN §3.1 items 4–6): one hand-computed fixture per rule
+// Density-MST pruning (Mundhenk et al. 2004, §2.2, eq. 1.3 and the size rules): one hand-computed fixture per rule
 // (soft length, soft size, hard length, minimum members, second pass), label order, and the 1-D tree end to end.
 #include <cairn/cluster.hpp>
 

@@ -1,4 +1,4 @@
-// The pruning engine behind cairn::prune (Mundhenk et al. 2004, §2.2; DESIGN §3.1 items 4–6): a density tree laid
+// The pruning engine behind cairn::prune (the rules of Mundhenk et al. 2004, §2.2, eq. 1.3): a density tree laid
 // out once in depth-first preorder, then any number of pruning runs, each O(n) per pass in sequential sweeps.
 #pragma once
 
