@@ -57,7 +57,7 @@ inline void print_json(const nlohmann::json& value) { std::cout << value.dump(2)
 /// Opens `path` for writing (binary, truncating); throws cairn::invalid_input when it cannot be opened.
 inline std::ofstream open_output(const std::string& path) {
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out) detail::throw_invalid("cairn", "output file", "\"" + path + "\"", "cannot be opened for writing");
+  if (!out) throw_invalid_input("cairn", "output file", "\"" + path + "\"", "cannot be opened for writing");
   return out;
 }
 
@@ -71,7 +71,7 @@ inline double parse_double_or_inf(std::string_view text, const char* option) {
   double value = 0;
   const auto [ptr, ec] = std::from_chars(t.data(), t.data() + t.size(), value);
   if (t.empty() || ec != std::errc() || ptr != t.data() + t.size() || std::isnan(value)) {
-    detail::throw_invalid("cairn", option, "\"" + std::string(text) + "\"", "must be a number or inf");
+    throw_invalid_input("cairn", option, "\"" + std::string(text) + "\"", "must be a number or inf");
   }
   return value;
 }

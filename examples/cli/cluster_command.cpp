@@ -4,14 +4,18 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include <cairn/cluster/density_mst.hpp>
+#include <cairn/cluster/density_mst_clusterer.hpp>
+#include <cairn/core/error.hpp>
 #include <cairn/io.hpp>
 
 #include "cli_support.hpp"
@@ -21,6 +25,36 @@
 namespace {
 
 using Matrix = cairn::io::CsvTable::RowMajorMatrix;
+using FloatMatrix = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+/// The precision of the tree's distances: double (default) or float (the table converted once; the float kernels).
+enum class Precision { single, double_precision };
+
+Precision parse_precision(const std::string& text, const std::string& command) {
+  if (text == "double") return Precision::double_precision;
+  if (text == "float") return Precision::single;
+  cairn::throw_invalid_input(command, "--precision", "\"" + text + "\"", "must be float or double");
+}
+
+const char* to_string(Precision precision) { return precision == Precision::single ? "float" : "double"; }
+
+/// The density tree of `x` under Euclidean distance with the density `kind`, in `precision`. With float the table
+/// is converted to float first; a value beyond float's range is an error naming its point and coordinate.
+cairn::DensityTree build_tree(const Matrix& x, cairn::DensityKind kind, Precision precision, int threads,
+                              const std::string& command) {
+  const cairn::DensityTreeOptions options{.threads = {threads}};
+  if (precision == Precision::double_precision) return cairn::make_density_tree(x, kind, cairn::Euclidean{}, options);
+  for (Eigen::Index i = 0; i < x.rows(); ++i) {
+    for (Eigen::Index k = 0; k < x.cols(); ++k) {
+      if (std::abs(x(i, k)) > static_cast<double>(std::numeric_limits<float>::max())) {
+        cairn::throw_invalid_input(command, "points[" + std::to_string(i) + "][" + std::to_string(k) + "]", x(i, k),
+                                   "does not fit in float (--precision float)");
+      }
+    }
+  }
+  const FloatMatrix xf = x.cast<float>();
+  return cairn::make_density_tree(xf, kind, cairn::Euclidean{}, options);
+}
 
 /// The point matrix of a table: every column except those named in `exclude` (names or 0-based numbers).
 Matrix feature_matrix(const cairn::io::CsvTable& table, const std::vector<std::string>& exclude) {
@@ -55,7 +89,7 @@ void write_csv_to(const std::string& path, Write&& write) {
     cairn::io::CsvWriter writer(file);
     write(writer);
     writer.flush();
-    if (!file) cairn::detail::throw_invalid("cairn", "output file", "\"" + path + "\"", "could not be written");
+    if (!file) cairn::throw_invalid_input("cairn", "output file", "\"" + path + "\"", "could not be written");
   }
 }
 
@@ -97,15 +131,17 @@ struct TreeOptions {
   std::string input;
   std::vector<std::string> exclude;
   std::string density = "inverse_sum";
+  std::string precision = "double";
   std::string output;
   int threads = 0;
 };
 
 void run_tree(const TreeOptions& o) {
   const auto kind = cairn::parse_density_kind(o.density, "cairn tree");
+  const auto precision = parse_precision(o.precision, "cairn tree");
   const auto table = cairn::cli::load_table(o.input);
   const Matrix x = feature_matrix(table, o.exclude);
-  const auto tree = cairn::make_density_tree(x, kind, cairn::Euclidean{}, {.threads = {o.threads}});
+  const auto tree = build_tree(x, kind, precision, o.threads, "cairn tree");
   write_csv_to(o.output, [&](cairn::io::CsvWriter& w) {
     w.header({"index", "density", "parent", "edge_length", "subtree_size"});
     for (std::size_t i = 0; i < tree.size(); ++i) {
@@ -121,6 +157,7 @@ struct ClusterOptions {
   std::vector<std::string> exclude;
   std::string params;
   std::string C1, K1, L1, C2, K2, L2, min_members, density;
+  std::string precision = "double";
   int passes = 2;
   CLI::Option* passes_option = nullptr;
   std::string output;
@@ -143,16 +180,17 @@ cairn::DensityMstParameters cluster_parameters(const ClusterOptions& o) {
   set(o.min_members, p.min_members, "--min-members");
   if (o.passes_option != nullptr && o.passes_option->count() > 0) p.passes = o.passes;
   if (!o.density.empty()) p.density = cairn::parse_density_kind(o.density, "cairn cluster");
-  cairn::detail::validate_density_mst_parameters("cairn cluster", p);
+  cairn::validate(p, "cairn cluster");
   return p;
 }
 
 void run_cluster(const ClusterOptions& o) {
   const auto p = cluster_parameters(o);
+  const auto precision = parse_precision(o.precision, "cairn cluster");
   const auto table = cairn::cli::load_table(o.input);
   const Matrix x = feature_matrix(table, o.exclude);
   const auto start = std::chrono::steady_clock::now();
-  const auto tree = cairn::make_density_tree(x, p.density, cairn::Euclidean{}, {.threads = {o.threads}});
+  const auto tree = build_tree(x, p.density, precision, o.threads, "cairn cluster");
   const double tree_seconds = seconds_since(start);
   const auto prune_start = std::chrono::steady_clock::now();
   auto clustering = cairn::prune(tree, p);
@@ -190,6 +228,7 @@ void run_cluster(const ClusterOptions& o) {
       {"sizes", sizes},
       {"roots", roots},
       {"passes_run", clustering.passes_run},
+      {"precision", to_string(precision)},
       {"parameters", cairn::cli::density_mst_parameters_to_json(p)},
       {"seconds", {{"tree", tree_seconds}, {"prune", prune_seconds}, {"total", tree_seconds + prune_seconds}}}};
   // With the labels on stdout, the summary goes to stderr so that the CSV stays clean.
@@ -211,6 +250,9 @@ const cairn::cli::RegisterCommand registration{
         cmd->add_option("--exclude", o->exclude, "Columns to leave out (names or 0-based numbers), e.g. a label column")
             ->delimiter(',');
         cmd->add_option("--density", o->density, "Density policy: inverse_sum (the paper's eq. 1.1) or sum_inverse")
+            ->capture_default_str();
+        cmd->add_option("--precision", o->precision,
+                        "Precision of the tree's distances: double, or float (the table converted to float; faster)")
             ->capture_default_str();
         cmd->add_option("--output", o->output,
                         "CSV file index,density,parent,edge_length,subtree_size (default: stdout)");
@@ -237,6 +279,9 @@ const cairn::cli::RegisterCommand registration{
         cmd->add_option("--min-members", o->min_members, "Minimum members of a soft cut's new cluster (default 10)");
         o->passes_option = cmd->add_option("--passes", o->passes, "Pruning passes, >= 1 (default 2)");
         cmd->add_option("--density", o->density, "Density policy: inverse_sum (default) or sum_inverse");
+        cmd->add_option("--precision", o->precision,
+                        "Precision of the tree's distances: double, or float (the table converted to float; faster)")
+            ->capture_default_str();
         cmd->add_option("--output", o->output,
                         "CSV file index,label (default: stdout, the JSON summary then on stderr)");
         cmd->add_option("--plot", o->plot,
@@ -264,7 +309,7 @@ const cairn::cli::RegisterDemo demo{
         const Matrix x = table.matrix();
         const auto start = std::chrono::steady_clock::now();
         cairn::DensityMstClusterer clusterer(p);
-        const auto& c = clusterer.fit(x, cairn::Euclidean{}, {.threads = {1}});
+        const auto& c = clusterer.fit(x, {.threads = {1}});
         const double ms = 1e3 * seconds_since(start);
         const auto one_pass =
             cairn::prune(clusterer.tree(), {.C1 = p.C1, .K1 = p.K1, .min_members = p.min_members, .passes = 1});

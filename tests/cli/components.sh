@@ -19,6 +19,25 @@ expect 0 "tree by hand" -- "$cairn" tree --input line.csv --output line_tree.csv
 contains "tree by hand: point 0" line_tree.csv "^0,0.25,1,1,1$"
 contains "tree by hand: root" line_tree.csv "^1,0.333333333333333[0-9]*,-1,0,3$"
 contains "tree by hand: point 2" line_tree.csv "^2,0.2,1,2,1$"
+# --precision float: the table in float and the float kernels. Densities and lengths are float-rounded, but on the
+# bundled scene_1 (and on the hand-checked line, whose values are exact in float) the tree is the same.
+expect 0 "tree float" -- "$cairn" tree --input "$data/scene_1.csv" --precision float --output tree_float.csv
+expect 0 "tree double" -- "$cairn" tree --input "$data/scene_1.csv" --precision double --output tree_double.csv
+cmp -s tree.csv tree_double.csv && passed=$((passed + 1)) || { failed=$((failed + 1)); echo "FAILED: tree --precision double is not the default"; }
+cut -d, -f1,3,5 tree_float.csv >tree_float_parents.csv
+cut -d, -f1,3,5 tree_double.csv >tree_double_parents.csv
+cmp -s tree_float_parents.csv tree_double_parents.csv && passed=$((passed + 1)) ||
+  { failed=$((failed + 1)); echo "FAILED: tree float and double parents differ on scene_1"; }
+cmp -s tree_float.csv tree_double.csv && { failed=$((failed + 1)); echo "FAILED: tree float wrote double densities"; } ||
+  passed=$((passed + 1))
+expect 0 "tree by hand, float" -- "$cairn" tree --input line.csv --precision float --output line_tree_float.csv
+contains "tree by hand, float: point 0" line_tree_float.csv "^0,0.25,1,1,1$"
+contains "tree by hand, float: point 2" line_tree_float.csv "^2,0.2,1,2,1$"
+expect 2 "tree bad precision" -- "$cairn" tree --input "$data/scene_1.csv" --precision half
+contains "tree bad precision names the option" err.txt '--precision = "half": must be float or double'
+printf 'x\n0\n1e300\n' >too_big_for_float.csv
+expect 2 "tree value beyond float" -- "$cairn" tree --input too_big_for_float.csv --precision float
+contains "tree value beyond float names the cell" err.txt 'points\[1\]\[0\] = 1.*e+300: does not fit in float'
 
 # ---- cairn cluster ---------------------------------------------------------------------------------
 expect 0 "cluster" -- "$cairn" cluster --input "$data/scene_3.csv" --output labels.csv --plot scene.svg
@@ -31,6 +50,16 @@ expect 2 "cluster bad passes" -- "$cairn" cluster --input "$data/scene_3.csv" --
 expect 2 "cluster missing params file" -- "$cairn" cluster --input "$data/scene_3.csv" --params no_such.json
 printf '{"C1": 1, "bogus": 2}\n' >bad_params.json
 expect 2 "cluster unknown params key" -- "$cairn" cluster --input "$data/scene_3.csv" --params bad_params.json
+# float and double give the same clusters on the bundled scene_1 (3 clusters; checked when this test was written).
+expect 0 "cluster float" -- "$cairn" cluster --input "$data/scene_1.csv" --precision float --output labels_float.csv
+contains "cluster float in the summary" out.txt '"precision": "float"'
+expect 0 "cluster double" -- "$cairn" cluster --input "$data/scene_1.csv" --precision double --output labels_double.csv
+contains "cluster double in the summary" out.txt '"precision": "double"'
+contains "cluster double: 3 clusters" out.txt '"clusters": 3'
+cmp -s labels_float.csv labels_double.csv && passed=$((passed + 1)) ||
+  { failed=$((failed + 1)); echo "FAILED: cluster float and double labels differ on scene_1"; }
+expect 2 "cluster bad precision" -- "$cairn" cluster --input "$data/scene_1.csv" --precision Float
+contains "cluster bad precision names the option" err.txt 'cairn cluster: --precision = "Float": must be float or double'
 
 # ---- cairn train -----------------------------------------------------------------------------------
 {
