@@ -5,6 +5,7 @@
 #include <benchmark/benchmark.h>
 
 #include <cairn/cluster/density_mst.hpp>
+#include <cairn/cluster/density_mst_clusterer.hpp>
 #include <cairn/core/random.hpp>
 #include <cairn/io/csv.hpp>
 
@@ -97,7 +98,7 @@ void BM_scene_clusterer_fit(benchmark::State& state) {
   const RowMatrix& x = scene();
   cairn::DensityMstClusterer clusterer;
   for (auto _ : state) {
-    const auto& c = clusterer.fit(x, cairn::Euclidean{}, {.threads = {1}});
+    const auto& c = clusterer.fit(x, {.threads = {1}});
     benchmark::DoNotOptimize(c.labels.data());
   }
 }

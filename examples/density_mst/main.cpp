@@ -1,5 +1,6 @@
 // Group salient-point features into objects with the density-MST clusterer (Mundhenk et al. 2004, §2.2):
-// build the density tree once, prune it, re-prune it with other parameters in O(n), and place new features.
+// build the density tree once, prune it, re-prune it with other parameters in O(n), place new features, and
+// cluster again with another density policy (a Gaussian kernel).
 // The scene is synthetic: 3 objects in view, 300 features of 14 dimensions (2 image coordinates + 12
 // appearance values), so the program runs as it is. Replace make_scene() with your own features.
 #include <cairn/cluster.hpp>
@@ -91,5 +92,14 @@ int main() {
   clusterer.re_prune(hard);
   std::printf("with L2 = 10 the far feature %s\n",
               clusterer.predict(far).new_cluster ? "starts a new cluster" : "joins a cluster");
+
+  // The clusterer is a template on its metric and its density policy, deduced from the objects it is given: here
+  // a Gaussian kernel density (ρ_i = Σ_j exp(−(δ/h)²), as in density-peaks clustering) instead of the paper's
+  // ρ = 1/Σδ. Any type with contribution(distance) and finish(sum) is a density policy (cairn::DensityPolicy).
+  cairn::DensityMstClusterer gaussian(cairn::DensityMstParameters{}, cairn::Euclidean{},
+                                      cairn::GaussianKernel{.bandwidth = 2.0});
+  print_clusters("Gaussian kernel density, h = 2", gaussian.fit(scene.features), scene);
+  const auto g = gaussian.predict(near);  // predict uses the same kernel for the new feature's density
+  std::printf("near feature under the Gaussian density -> cluster %zu (density %.2f)\n", g.label, g.density);
   return 0;
 }

@@ -261,6 +261,16 @@ TEST_CASE("make_density_tree dispatches the density policy", "[density_mst][tree
                     Catch::Contains("density = gauss") && Catch::Contains("inverse_sum or sum_inverse"));
 }
 
+TEST_CASE("visit_density hands f the policy a DensityKind names", "[density_mst][tree]") {
+  const auto name = [](auto density) { return std::string(decltype(density)::name); };
+  CHECK(cairn::visit_density(cairn::DensityKind::inverse_sum, name) == "inverse_sum");
+  CHECK(cairn::visit_density(cairn::DensityKind::sum_inverse, name) == "sum_inverse");
+  CHECK_THROWS_WITH(cairn::visit_density(static_cast<cairn::DensityKind>(5), name),
+                    Catch::Contains("cairn::visit_density: kind = 5: is not a DensityKind"));
+  CHECK_THROWS_WITH(cairn::make_density_tree(blobs(9, 10, 2, 2), static_cast<cairn::DensityKind>(5)),
+                    Catch::Contains("cairn::make_density_tree: kind = 5: is not a DensityKind"));
+}
+
 TEST_CASE("invalid parameters are rejected with the parameter and its value", "[density_mst][errors]") {
   cairn::Rng rng(1);
   const auto tree = random_tree(rng, 10);
@@ -269,6 +279,9 @@ TEST_CASE("invalid parameters are rejected with the parameter and its value", "[
     CHECK_THROWS_WITH(cairn::prune(tree, p), Catch::Contains("cairn::prune") && Catch::Contains(what));
     CHECK_THROWS_WITH(cairn::DensityMstClusterer(p),
                       Catch::Contains("cairn::DensityMstClusterer") && Catch::Contains(what));
+    // The public check, with its default name and with a caller's name (a tool validating a parameters file).
+    CHECK_THROWS_WITH(cairn::validate(p), Catch::StartsWith("cairn::validate: ") && Catch::Contains(what));
+    CHECK_THROWS_WITH(cairn::validate(p, "mytool"), Catch::StartsWith("mytool: " + what));
   };
   const double nan = std::numeric_limits<double>::quiet_NaN();
   rejects({.C1 = nan}, "parameters.C1 = nan: must be finite");
@@ -281,6 +294,7 @@ TEST_CASE("invalid parameters are rejected with the parameter and its value", "[
   rejects({.min_members = inf}, "parameters.min_members = inf");
   rejects({.passes = 0}, "parameters.passes = 0: must be >= 1");
   rejects({.density = static_cast<cairn::DensityKind>(7)}, "parameters.density = 7");
+  CHECK_NOTHROW(cairn::validate(cairn::DensityMstParameters{}));
   // Allowed: negative C and K (the rules stay well defined), L = 0 and L = +inf, min_members = 0.
   CHECK_NOTHROW(cairn::prune(tree, {.C1 = -1, .K1 = -2, .L1 = 0, .C2 = -1, .K2 = -2, .L2 = inf, .min_members = 0}));
 }

@@ -9,7 +9,9 @@
 
 namespace cairn {
 
-/// What the density tree asks of a density policy (user kernels implement the same two members).
+/// What DensityTree and DensityMstClusterer ask of a density policy; user kernels implement the same two members:
+/// contribution(distance) for each other point, finish(sum) on their sum. Both are called on const objects and
+/// concurrently from several threads, and must not return NaN (the tree rejects a NaN density).
 template <class D>
 concept DensityPolicy = std::copy_constructible<D> && requires(const D& d, double x) {
   { d.contribution(x) } -> std::convertible_to<double>;
