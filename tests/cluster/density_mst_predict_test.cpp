@@ -174,9 +174,10 @@ TEMPLATE_LIST_TEST_CASE("predict returns each training point's label for every p
             static_cast<typename TestType::Scalar>(reference[static_cast<std::size_t>(i)][static_cast<std::size_t>(k)]);
   } else {
     for (const auto& r : reference) {
-      typename TestType::value_type p;
-      for (std::size_t k = 0; k < 3; ++k)
-        p[static_cast<Eigen::Index>(k)] = static_cast<std::decay_t<decltype(p[0])>>(r[k]);
+      using Point = typename TestType::value_type;
+      using Slot = std::conditional_t<std::is_base_of_v<Eigen::DenseBase<Point>, Point>, Eigen::Index, std::size_t>;
+      Point p;
+      for (std::size_t k = 0; k < 3; ++k) p[static_cast<Slot>(k)] = static_cast<std::decay_t<decltype(p[0])>>(r[k]);
       points.push_back(p);
     }
   }
