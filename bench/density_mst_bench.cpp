@@ -103,6 +103,19 @@ void BM_scene_clusterer_fit(benchmark::State& state) {
   }
 }
 
+/// predict on the fitted scene: one query (a training point moved off the data) against the 300 kept points.
+void BM_scene_clusterer_predict(benchmark::State& state) {
+  const RowMatrix& x = scene();
+  cairn::DensityMstClusterer clusterer;
+  clusterer.fit(x, {.threads = {1}});
+  Eigen::VectorXd query = x.row(17).transpose();
+  query[0] += 0.25;
+  for (auto _ : state) {
+    const auto p = clusterer.predict(query);
+    benchmark::DoNotOptimize(p.parent);
+  }
+}
+
 void BM_scene_naive_reference(benchmark::State& state) {
   const RowMatrix& x = scene();
   std::size_t clusters = 0;
@@ -200,6 +213,7 @@ void BM_prune_checked(benchmark::State& state) {
 BENCHMARK(BM_scene_end_to_end<float>)->Name("BM_scene_end_to_end_float")->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_scene_end_to_end<double>)->Name("BM_scene_end_to_end_double")->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_scene_clusterer_fit)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_scene_clusterer_predict)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_scene_naive_reference)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_scene_prune_only)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_reprune)->RangeMultiplier(10)->Range(1000, 1000000)->Unit(benchmark::kMicrosecond);
