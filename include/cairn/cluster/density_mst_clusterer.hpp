@@ -84,6 +84,17 @@ void validate_query(std::string_view function, const Q& q, std::size_t fitted_di
   }
 }
 
+/// fit's input for a clusterer that keeps coordinates (Item = void): points with coordinates that the metric
+/// measures, with a metric that also measures PointRef<double> (predict's view of the kept rows).
+template <class Metric, class Item, class S>
+concept coordinate_training_set = std::is_void_v<Item> && CoordinatePointSet<S> &&
+    MetricFor<Metric, point_set_point_t<S>> && MetricFor<Metric, PointRef<double>>;
+
+/// fit's input for a clusterer that keeps items: points that convert to Item, with a metric on Items.
+template <class Metric, class Item, class S>
+concept item_training_set = !std::is_void_v<Item> && PointSet<S> &&
+                            std::constructible_from<Item, const point_set_point_t<S>&> && MetricFor<Metric, Item>;
+
 /// What predict takes: coordinates when the clusterer keeps coordinates (Item = void), otherwise anything the
 /// metric measures against an Item.
 template <class Metric, class Item, class Q>
@@ -159,9 +170,8 @@ class DensityMstClusterer {
   /// Throws cairn::invalid_input for an empty set, points of different dimensions or non-finite coordinates
   /// (naming "cairn::DensityMstClusterer::fit" and "points"), and what DensityTree throws.
   template <PointSet S>
-  requires(std::is_void_v<Item>&& CoordinatePointSet<S>&& MetricFor<Metric, point_set_point_t<S>>&&
-               MetricFor<Metric, PointRef<double>>) const DensityMstClustering& fit(const S& points,
-                                                                                    DensityTreeOptions options = {}) {
+  requires detail::coordinate_training_set<Metric, Item, S>
+  const DensityMstClustering& fit(const S& points, DensityTreeOptions options = {}) {
     const auto& view = cairn::points(points);
     detail::validate_points("cairn::DensityMstClusterer::fit", "points", view);
     detail::CoordinateTable table;
@@ -181,8 +191,8 @@ class DensityMstClusterer {
   /// The same for a clusterer that keeps items (Item is a type): copies the points into a std::vector<Item> and
   /// builds the tree from the copy.
   template <PointSet S>
-  requires(!std::is_void_v<Item> && std::constructible_from<Item, const point_set_point_t<S>&> &&
-           MetricFor<Metric, Item>) const DensityMstClustering& fit(const S& points, DensityTreeOptions options = {}) {
+  requires detail::item_training_set<Metric, Item, S>
+  const DensityMstClustering& fit(const S& points, DensityTreeOptions options = {}) {
     const auto& view = cairn::points(points);
     detail::validate_points("cairn::DensityMstClusterer::fit", "points", view);
     std::vector<Item> items;
