@@ -18,7 +18,8 @@ if [ "${CAIRN_SKIP_CLANG:-0}" != "1" ] && command -v clang++ >/dev/null 2>&1; th
   start=$SECONDS
   cmake --preset clang
   cmake --build --preset clang --parallel "$jobs"
-  ctest --preset clang --parallel "$jobs"
+  # The consumer tests build downstream projects with the default compiler, which the first pass has done already.
+  ctest --preset clang --parallel "$jobs" --label-exclude consumer
   echo "test.sh: clang build and tests in $((SECONDS - start)) s"
 else
   echo "test.sh: clang++ not found (or CAIRN_SKIP_CLANG=1): the Clang build is skipped"
