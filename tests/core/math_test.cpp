@@ -128,7 +128,7 @@ TEST_CASE("log_gamma at integers and half-integers", "[core][math][special]") {
   CHECK(relative_error(cairn::log_gamma(0.5), 0.5 * std::log(pi)) < 1e-15);
   CHECK(relative_error(cairn::log_gamma(1.5), std::log(0.5 * std::sqrt(pi))) < 1e-14);
   CHECK(relative_error(cairn::log_gamma(2.5), std::log(0.75 * std::sqrt(pi))) < 1e-14);
-  CHECK(relative_error(cairn::log_gamma(10.5), std::log(1133278.3889487855 * 1.0)) < 1e-14);  // Γ(10.5)
+  CHECK(relative_error(cairn::log_gamma(10.5), std::log(1133278.3889487856)) < 1e-14);  // Γ(10.5), mpmath
 }
 
 TEST_CASE("the recurrences ψ(x + 1) = ψ(x) + 1/x and ψ′(x + 1) = ψ′(x) − 1/x² hold across the range",
