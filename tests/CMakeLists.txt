@@ -47,9 +47,11 @@ target_link_libraries(cairn_test_cli_support PRIVATE cairn_test_support nlohmann
 add_test(NAME cli_support COMMAND cairn_test_cli_support --order lex)
 set_tests_properties(cli_support PROPERTIES LABELS unit)
 
-# The density tree's SIMD kernels are chosen at compile time, and the suite above is built for the baseline ISA
-# (SSE2 on x86-64). The same test file runs again with the widest kernels this machine has (-march=native:
-# AVX-512 on the project's machines) and with the portable scalar fallback.
+# The density tree's SIMD kernels are compiled once per instruction set and chosen at run time; the cluster suite
+# above runs its kernel tests once for every copy this CPU supports (AVX-512, AVX2+FMA, SSE2 / NEON, scalar) and
+# prints which it skipped. The same test file runs again built with -march=native (every copy then compiled with
+# the build's FMA: the baseline copies fuse too) and built with CAIRN_DENSITY_SCALAR_KERNELS (only the portable
+# scalar copy compiled, as for a compiler without target attributes).
 include(CheckCXXCompilerFlag)
 check_cxx_compiler_flag(-march=native CAIRN_HAS_MARCH_NATIVE)
 set(CAIRN_KERNEL_TEST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/cluster/density_tree_test.cpp)
@@ -63,8 +65,8 @@ endif()
 add_executable(cairn_test_density_kernels_scalar ${CAIRN_KERNEL_TEST_SOURCES})
 target_link_libraries(cairn_test_density_kernels_scalar PRIVATE cairn_test_support)
 target_compile_definitions(cairn_test_density_kernels_scalar PRIVATE CAIRN_DENSITY_SCALAR_KERNELS=1)
-add_test(NAME cluster.kernels_scalar COMMAND cairn_test_density_kernels_scalar --order lex)
-set_tests_properties(cluster.kernels_scalar PROPERTIES LABELS unit)
+add_test(NAME cluster.kernels_scalar_only COMMAND cairn_test_density_kernels_scalar --order lex)
+set_tests_properties(cluster.kernels_scalar_only PROPERTIES LABELS unit)
 
 add_subdirectory(headers)
 

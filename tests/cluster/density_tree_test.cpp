@@ -1,6 +1,8 @@
 // DensityTree against a brute-force oracle that stores the full distance matrix (tests only): the generic path
 // must equal it bit for bit, the fast path bit for bit where distances are exact (integer coordinates) and within
-// the tolerance docs/density_tree.md states elsewhere; every adaptor, thread count and degenerate input.
+// the tolerance docs/density_tree.md states elsewhere; every adaptor, thread count and degenerate input. The
+// tests of the fast path run once for every copy of the kernels (instruction set) this CPU supports; the first
+// line of output says which copies ran and which were skipped.
 #include <cairn/cluster.hpp>
 #include <cairn/core.hpp>
 
@@ -9,6 +11,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <iostream>
 #include <limits>
 #include <numeric>
 #include <string>
@@ -22,6 +25,51 @@ namespace {
 using Coords = std::vector<std::vector<double>>;
 constexpr std::size_t none = cairn::DensityTree::no_parent;
 constexpr double infinity = std::numeric_limits<double>::infinity();
+
+// ---- the copies of the kernels ----------------------------------------------------------------------
+
+/// The copies (instruction sets) of the kernels this build has and this CPU runs, widest first. Says once, on
+/// standard output, which ran and which were skipped and why.
+const std::vector<cairn::detail::kernel_isa>& tested_kernel_isas() {
+  static const std::vector<cairn::detail::kernel_isa> tested = [] {
+    std::vector<cairn::detail::kernel_isa> list;
+    std::string ran, skipped;
+    for (const auto isa : cairn::detail::all_kernel_isas) {
+      const std::string name(cairn::detail::kernel_isa_name(isa));
+      if (cairn::detail::kernel_isa_supported(isa)) {
+        list.push_back(isa);
+        ran += " " + name;
+      } else {
+        skipped += " " + name + (cairn::detail::kernel_isa_compiled(isa) ? " (not supported by this CPU)"
+                                                                          : " (not in this build)");
+      }
+    }
+    std::cout << "density-tree kernels tested:" << ran << "; skipped:" << (skipped.empty() ? " none" : skipped)
+              << std::endl;
+    return list;
+  }();
+  return tested;
+}
+
+/// Selects a copy of the kernels for the scope, then restores the previous one.
+class KernelScope {
+ public:
+  explicit KernelScope(cairn::detail::kernel_isa isa) : previous_(cairn::detail::active_kernel_isa()) {
+    cairn::detail::set_kernel_isa(isa);
+  }
+  ~KernelScope() { cairn::detail::set_kernel_isa(previous_); }
+  KernelScope(const KernelScope&) = delete;
+  KernelScope& operator=(const KernelScope&) = delete;
+
+ private:
+  cairn::detail::kernel_isa previous_;
+};
+
+// Runs the rest of the test case once per tested copy of the kernels (a Catch2 generator), that copy selected.
+#define FOR_EACH_KERNEL_ISA()                                                                  \
+  const auto kernel_isa_under_test = GENERATE(from_range(tested_kernel_isas()));              \
+  const KernelScope kernel_scope(kernel_isa_under_test);                                       \
+  INFO("kernels: " << std::string(cairn::detail::kernel_isa_name(kernel_isa_under_test)))
 
 // ---- data -----------------------------------------------------------------------------------------
 
@@ -344,6 +392,7 @@ struct NestedVectorsD {  // dynamic-size points: generic path
 
 TEMPLATE_TEST_CASE("DensityTree: every adaptor gives the oracle's tree", "[density_tree][adaptors]", ColumnMajorD,
                    RowMajorD, ColumnMajorF, ExpressionD, BlockD, ArraysD, EigenVectorsD, LandmarksD, NestedVectorsD) {
+  FOR_EACH_KERNEL_ISA();
   using T = typename TestType::scalar;
   // 300 points over 3 blocks, integer coordinates (exact distances, exact ties) and 15% duplicates.
   const Coords x = make_coords(11, 300, 3, Values::integer, 0.15);
@@ -384,6 +433,7 @@ TEST_CASE("DensityTree: generic path equals the brute-force oracle bit for bit",
 
 TEST_CASE("DensityTree: the float fast path equals the oracle at every block and panel boundary",
           "[density_tree][oracle][fast]") {
+  FOR_EACH_KERNEL_ISA();
   // Row-major float: on AVX-512 the register packing, the fused density kernel and the squared-key parent scan,
   // with partial panels, partial scan steps and blocks of a single row; integer coordinates keep the distances
   // exact, so the result must equal the oracle bit for bit.
@@ -442,6 +492,7 @@ TEST_CASE("DensityTree: canonical densities agree with a sequential long-double 
 
 TEMPLATE_TEST_CASE("DensityTree: fast path equals the oracle on exact distances", "[density_tree][fast]", float,
                    double) {
+  FOR_EACH_KERNEL_ISA();
   const auto n =
       GENERATE(std::size_t{1}, std::size_t{2}, std::size_t{15}, std::size_t{16}, std::size_t{129}, std::size_t{257});
   const auto d = GENERATE(std::size_t{1}, std::size_t{2}, std::size_t{9}, std::size_t{70});
@@ -459,6 +510,7 @@ TEMPLATE_TEST_CASE("DensityTree: fast path equals the oracle on exact distances"
 
 TEMPLATE_TEST_CASE("DensityTree: fast path within the documented tolerance of the generic path", "[density_tree][fast]",
                    float, double) {
+  FOR_EACH_KERNEL_ISA();
   const auto n = GENERATE(std::size_t{100}, std::size_t{290});
   const auto d =
       GENERATE(std::size_t{1}, std::size_t{2}, std::size_t{7}, std::size_t{16}, std::size_t{40}, std::size_t{80});
@@ -482,6 +534,7 @@ TEMPLATE_TEST_CASE("DensityTree: fast path within the documented tolerance of th
 
 TEMPLATE_TEST_CASE("DensityTree: fast path on near-ties (a lattice in non-dyadic steps)", "[density_tree][fast]", float,
                    double) {
+  FOR_EACH_KERNEL_ISA();
   // 15 × 15 lattice, step 0.1, offsets 1/3 and 1/7: ties in exact arithmetic everywhere (distances and
   // densities), which the rounding of the coordinates breaks by an ulp or so, differently along the two axes;
   // another rounding of the distances may break them the other way, within the rule.
@@ -513,6 +566,7 @@ TEMPLATE_TEST_CASE("DensityTree: fast path on near-ties (a lattice in non-dyadic
 }
 
 TEMPLATE_TEST_CASE("DensityTree: fast path on near-ties in the parent choice", "[density_tree][fast]", float, double) {
+  FOR_EACH_KERNEL_ISA();
   // The least dense point sits at the centre of an arc of 64 dense points, all 10 away in exact arithmetic:
   // its parent is decided by how the distances round (in float many of them round to the same value).
   Coords x{{0.0, 0.0}};
@@ -554,18 +608,17 @@ TEST_CASE("DensityTree: the tolerance check rejects a parent that is not a near-
 // ---- the parent pass on its own ------------------------------------------------------------------
 
 /// The parent pass over points in a given order (slot q's candidates: slots 0 … q−1), by the kernel the fast path
-/// uses on this target: parent and edge by original index.
+/// uses in the selected copy of the kernels: parent and edge by original index.
 template <class T>
 std::pair<std::vector<std::size_t>, std::vector<double>> kernel_parents(const Coords& x,
                                                                         const std::vector<std::size_t>& order,
                                                                         int threads = 1) {
   const std::size_t n = x.size();
   const auto m = to_matrix<T, Eigen::RowMajor>(x);
-  cairn::detail::PackedEuclidean<T, false> packed(n, x[0].size());
-  packed.pack(cairn::points(m), order.data());
   std::vector<std::size_t> parent(n, none);
   std::vector<double> edge(n, 0.0);
-  cairn::detail::nearest_denser(packed, n, order.data(), threads, parent, edge);
+  cairn::detail::run_packed_nearest_denser<T, false>(cairn::detail::active_kernel_isa(), cairn::points(m),
+                                                     order.data(), threads, parent, edge);
   return {parent, edge};
 }
 
@@ -599,6 +652,7 @@ void require_exact_parents(const Coords& x, const std::vector<std::size_t>& orde
 
 TEST_CASE("DensityTree: the parent pass keeps the rule where squared distances round to one distance",
           "[density_tree][fast]") {
+  FOR_EACH_KERNEL_ISA();
   // Integer vectors v with |v|² in [16.6e6, 2²⁴): the squares are exact in float, and neighbouring squares often
   // share their float root. Take the first two different squares with the same root.
   std::vector<std::array<double, 3>> squares;  // |v|², v
@@ -655,6 +709,7 @@ TEST_CASE("DensityTree: the parent pass keeps the rule where squared distances r
 }
 
 TEST_CASE("DensityTree: the parent pass equals the rule on random orders", "[density_tree][fast]") {
+  FOR_EACH_KERNEL_ISA();
   const auto shuffled = [](std::size_t n, std::uint64_t seed) {
     std::vector<std::size_t> order(n);
     std::iota(order.begin(), order.end(), std::size_t{0});
@@ -690,6 +745,7 @@ TEST_CASE("DensityTree: the parent pass equals the rule on random orders", "[den
 
 TEST_CASE("DensityTree: packing rows in registers gives the same panels as the coordinate loop",
           "[density_tree][fast]") {
+  FOR_EACH_KERNEL_ISA();
   // A row-major float block (point stride 30, 20 coordinates: a full and a partial group of 16) takes the
   // register transpose on AVX-512; its column-major copy takes the coordinate loop. Same panels, same tree.
   const Coords wide = make_coords(91, 300, 30, Values::real, 0.05);
@@ -706,6 +762,7 @@ TEST_CASE("DensityTree: packing rows in registers gives the same panels as the c
 }
 
 TEST_CASE("DensityTree: bit-identical for any thread count", "[density_tree][threads]") {
+  FOR_EACH_KERNEL_ISA();
   // 1100 points (9 tile rows of 128), d = 16: n²·d is above 2²⁴, from where the fast path uses several threads.
   const Coords x = make_coords(31, 1100, 16, Values::real, 0.05);
   const auto check = [&](const auto& points, const auto& metric) {
@@ -722,6 +779,7 @@ TEST_CASE("DensityTree: bit-identical for any thread count", "[density_tree][thr
 }
 
 TEST_CASE("DensityTree: degenerate inputs", "[density_tree][edge]") {
+  FOR_EACH_KERNEL_ISA();
   SECTION("one point") {
     const Eigen::MatrixXd x = Eigen::MatrixXd::Constant(1, 3, 2.0);
     const cairn::DensityTree tree(x);
@@ -875,4 +933,95 @@ TEST_CASE("DensityTree: bad input is rejected with a message naming it", "[densi
                         "kernel failed");
     }
   }
+}
+
+// ---- agreement between the copies of the kernels -------------------------------------------------------
+
+/// Every tested copy against the widest one on real coordinates (rounded distances): the same order and
+/// parents; densities and edge lengths bit-identical between copies that fuse their multiply-adds alike
+/// (cairn::detail::kernel_isa_fused), and otherwise within the tolerance docs/density_tree.md states:
+/// edge lengths within (d + 2)·u relative and densities within 2(d + 2)·u + n·2⁻⁵² relative, u the unit roundoff
+/// of T (each squared distance is d multiply-adds, rounded once or twice each).
+template <class T>
+void require_copies_agree(const Coords& x, int threads) {
+  const auto points = to_matrix<T>(x);
+  const std::size_t n = x.size();
+  const std::size_t d = x[0].size();
+  const double u = std::numeric_limits<T>::epsilon() / 2;
+  const double edge_tolerance = static_cast<double>(d + 2) * u;
+  const double density_tolerance = 2 * edge_tolerance + static_cast<double>(n) * 0x1p-52;
+  const auto& copies = tested_kernel_isas();
+  const auto build = [&](cairn::detail::kernel_isa isa, bool inverse_sum) {
+    const KernelScope scope(isa);
+    const cairn::DensityTreeOptions options{.threads = {threads}};
+    return inverse_sum ? cairn::DensityTree(points, cairn::Euclidean{}, cairn::InverseSum{}, options)
+                       : cairn::DensityTree(points, cairn::Euclidean{}, cairn::SumInverse{}, options);
+  };
+  for (const bool inverse_sum : {true, false}) {
+    const cairn::DensityTree reference = build(copies.front(), inverse_sum);
+    require_consistent(reference);
+    for (const auto isa : copies) {
+      const bool same_arithmetic = cairn::detail::kernel_isa_fused(isa) == cairn::detail::kernel_isa_fused(copies.front());
+      INFO(std::string(cairn::detail::kernel_isa_name(isa)) << " against "
+           << std::string(cairn::detail::kernel_isa_name(copies.front())) << (inverse_sum ? ", inverse_sum" : ", sum_inverse")
+           << (same_arithmetic ? ", same arithmetic" : ", fused against unfused"));
+      const cairn::DensityTree tree = build(isa, inverse_sum);
+      REQUIRE(tree.order == reference.order);
+      REQUIRE(tree.parent == reference.parent);
+      if (same_arithmetic) {
+        REQUIRE(tree.density == reference.density);
+        REQUIRE(tree.edge_length == reference.edge_length);
+      } else {
+        for (std::size_t i = 0; i < n; ++i) {
+          REQUIRE(std::abs(tree.density[i] - reference.density[i]) <= density_tolerance * reference.density[i]);
+          REQUIRE(std::abs(tree.edge_length[i] - reference.edge_length[i]) <= edge_tolerance * reference.edge_length[i]);
+        }
+      }
+    }
+  }
+}
+
+TEST_CASE("DensityTree: every copy of the kernels gives the same tree", "[density_tree][fast][kernels]") {
+  SECTION("the scene's size: 300 points in 14 dimensions, float and double") {
+    const Coords x = make_coords(41, 300, 14, Values::real, 0.02);
+    require_copies_agree<float>(x, 1);
+    require_copies_agree<double>(x, 1);
+  }
+  SECTION("1100 points in 16 dimensions (several tile rows), 1 and 2 threads") {
+    const Coords x = make_coords(42, 1100, 16, Values::real, 0.02);
+    require_copies_agree<float>(x, 1);
+    require_copies_agree<float>(x, 2);
+    require_copies_agree<double>(x, 2);
+  }
+  SECTION("80 dimensions (the blocked kernels on every copy)") {
+    const Coords x = make_coords(43, 400, 80, Values::real, 0.02);
+    require_copies_agree<float>(x, 1);
+    require_copies_agree<double>(x, 1);
+  }
+}
+
+TEST_CASE("DensityTree: the copy of the kernels is chosen and forced by name", "[density_tree][kernels]") {
+  using cairn::detail::kernel_isa;
+  const auto& copies = tested_kernel_isas();
+  REQUIRE(!copies.empty());
+  CHECK(copies.front() == cairn::detail::best_kernel_isa());
+  CHECK(copies.back() == kernel_isa::scalar);  // the portable copy is in every build and runs everywhere
+  for (const auto isa : cairn::detail::all_kernel_isas) {
+    CHECK(cairn::detail::parse_kernel_isa("test", "name", cairn::detail::kernel_isa_name(isa)) == isa);
+  }
+  CHECK_THROWS_MATCHES(cairn::detail::parse_kernel_isa("cairn kernel selection", "environment CAIRN_KERNEL_ISA", "avx3"),
+                       cairn::invalid_input,
+                       Catch::Matchers::Message("cairn kernel selection: environment CAIRN_KERNEL_ISA = avx3: must be "
+                                                "one of avx512, avx2, neon, sse2, scalar"));
+  for (const auto isa : cairn::detail::all_kernel_isas) {
+    if (cairn::detail::kernel_isa_supported(isa)) continue;
+    INFO(std::string(cairn::detail::kernel_isa_name(isa)));
+    CHECK_THROWS_AS(cairn::detail::set_kernel_isa(isa), cairn::invalid_input);
+  }
+  const kernel_isa before = cairn::detail::active_kernel_isa();
+  {
+    const KernelScope scope(kernel_isa::scalar);
+    CHECK(cairn::detail::active_kernel_isa() == kernel_isa::scalar);
+  }
+  CHECK(cairn::detail::active_kernel_isa() == before);
 }

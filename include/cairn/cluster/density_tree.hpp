@@ -1,6 +1,7 @@
 // The density tree of Mundhenk et al. 2004 (§2.2): every point links to its nearest denser point.
 // O(d·n²) time, O(n) memory beyond the input (never an n×n matrix); a blocked SIMD fast path for packed
-// float/double coordinates under Euclidean distance, chosen at compile time. See docs/density_tree.md.
+// float/double coordinates under Euclidean distance, its kernels compiled for several instruction sets and the
+// widest this CPU runs chosen at run time. See docs/density_tree.md.
 #pragma once
 
 #include <algorithm>
@@ -14,7 +15,11 @@
 #include <vector>
 
 #include "cairn/cluster/density.hpp"
-#include "cairn/cluster/detail/density_kernels.hpp"
+#include "cairn/cluster/detail/density_pass.hpp"
+#include "cairn/cluster/detail/density_tree_passes.hpp"
+#include "cairn/cluster/detail/parent_pass.hpp"
+#include "cairn/core/detail/distance_panels.hpp"
+#include "cairn/core/detail/kernel_isa.hpp"
 #include "cairn/core/error.hpp"
 #include "cairn/core/metric.hpp"
 #include "cairn/core/parallel.hpp"
@@ -129,15 +134,25 @@ template <class View, class Metric, class Density>
 void build_density_tree_generic(DensityTree& tree, const View& view, const Metric& metric, const Density& policy,
                                 int threads) {
   const std::size_t n = view.size();
+  // The copy of the tile loops compiled for the build's own target (no attribute) on any CPU: the metric and the
+  // policy are the user's code, inlined there, and a copy for another target could contract their arithmetic into
+  // fused multiply-adds differently from the user's own build.
+#if defined(CAIRN_DETAIL_KERNEL_SSE2)
+  namespace kernels = sse2;
+#elif defined(CAIRN_DETAIL_KERNEL_NEON)
+  namespace kernels = neon;
+#else
+  namespace kernels = scalar;
+#endif
   const MetricDistances<View, Metric> distances(view, metric, nullptr, n);
-  set_densities(tree, canonical_density_sums(distances, n, policy, threads), policy);
+  set_densities(tree, kernels::canonical_density_sums(distances, n, policy, threads), policy);
   const MetricDistances<View, Metric> ranked(view, metric, tree.order.data(), n);
-  nearest_denser(ranked, n, tree.order.data(), threads, tree.parent, tree.edge_length);
+  kernels::nearest_denser(ranked, n, tree.order.data(), threads, tree.parent, tree.edge_length);
   finish_density_tree(tree);
 }
 
-/// The fast path: coordinates packed once in panels of 16 (original order for the densities, then density order
-/// for the parents, in the same buffer), distances by the SIMD kernel of PackedEuclidean.
+/// The fast path: fast_density_tree_passes (density_tree_passes.hpp) in the copy of the kernels selected for this
+/// CPU (kernel_isa.hpp).
 template <class T, bool Squared, class View, class Density>
 void build_density_tree_fast(DensityTree& tree, const View& view, const Density& policy, int threads) {
   const std::size_t n = view.size();
@@ -151,11 +166,12 @@ void build_density_tree_fast(DensityTree& tree, const View& view, const Density&
   // or less on one core, while waking a second thread costs a scheduler time slice (measured 13-15 ms) on a
   // loaded machine: stay on the calling thread. The result does not depend on the thread count.
   if (static_cast<double>(n) * static_cast<double>(n) * static_cast<double>(view.dimension()) < 0x1p24) threads = 1;
-  PackedEuclidean<T, Squared> packed(n, view.dimension());
-  packed.pack(view, nullptr);
-  set_densities(tree, canonical_density_sums(packed, n, policy, threads), policy);
-  packed.pack(view, tree.order.data());
-  nearest_denser(packed, n, tree.order.data(), threads, tree.parent, tree.edge_length);
+  const auto densities = [&](const std::vector<double>& sum) {
+    set_densities(tree, sum, policy);
+    return tree.order.data();
+  };
+  run_fast_density_tree_passes<T, Squared>(active_kernel_isa(), view, policy, threads, densities, tree.parent,
+                                           tree.edge_length);
   finish_density_tree(tree);
 }
 

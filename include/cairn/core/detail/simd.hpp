@@ -1,29 +1,30 @@
-// A minimal vector abstraction for the density-tree kernels: load, store, broadcast, subtract, multiply-add
-// and a correctly rounded square root, for float and double, in the widest registers the build targets
-// (AVX-512, AVX/AVX2, SSE2, AArch64 NEON, or plain scalars). Every operation is one IEEE-754 operation per
-// lane, except that multiply-add is fused where the target has FMA (Eigen's packet psqrt is not used: under
-// EIGEN_FAST_MATH it is an approximation).
+// A minimal vector abstraction for the SIMD kernels: load, store, broadcast, subtract, multiply-add and a
+// correctly rounded square root, for float and double, once per instruction set in its own namespace:
+// cairn::detail::avx512::simd, avx2::simd (AVX2 with FMA), sse2::simd, neon::simd (AArch64) and scalar::simd,
+// each compiled for its target by attribute (see kernel_isa.hpp), so that one binary holds them all and picks one
+// at run time. Every operation is one IEEE-754 operation per lane, except that multiply-add is fused where the
+// copy has FMA (`fused` below; Eigen's packet psqrt is not used: under EIGEN_FAST_MATH it is an approximation).
 #pragma once
 
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
 
-#if defined(__AVX512F__) || defined(__AVX__) || defined(__SSE2__) || defined(_M_X64) || \
-    (defined(_M_IX86_FP) && _M_IX86_FP >= 2)
+#include "cairn/core/detail/kernel_isa.hpp"
+
+#if defined(CAIRN_DETAIL_KERNEL_AVX512) || defined(CAIRN_DETAIL_KERNEL_AVX2) || defined(CAIRN_DETAIL_KERNEL_SSE2)
 #include <immintrin.h>
 #endif
-#if defined(__ARM_NEON) && defined(__aarch64__)
+#if defined(CAIRN_DETAIL_KERNEL_NEON)
 #include <arm_neon.h>
 #endif
 
-namespace cairn::detail::simd {
-
-/// Vec<T>: `type` (the register), `width` (lanes), and the static operations below.
-/// `mul_add(a, b, c)` is a·b + c, fused (one rounding) wherever the target has FMA, two roundings otherwise.
+/// In each namespace <isa>::simd: Vec<T> with `type` (the register), `width` (lanes), and the static operations
+/// below; `register_count` (vector registers), `fused` (whether mul_add rounds once).
+/// `mul_add(a, b, c)` is a·b + c, fused (one rounding) in the copies with FMA, two roundings otherwise.
 /// Measured on Zen 5: the unfused form halves the distance kernel's speed (subtraction and addition then
-/// compete for the two FP-add pipes), so the kernels fuse; docs/density_tree.md says what that means for
-/// agreement with the generic path.
+/// compete for the two FP-add pipes), so the kernels fuse where they can; docs/density_tree.md says what that
+/// means for agreement between copies and with the generic path.
 /// With width > 1 also: `mask`, less / equal (ordered), any, select(m, a, b) = m ? a : b per lane, both (and),
 /// lanes_below(k) (lanes 0 … k−1 set, 0 < k < width), and
 /// load_bits / store_bits, which move the bit patterns of unsigned integers of T's size through T registers.
@@ -31,13 +32,14 @@ namespace cairn::detail::simd {
 /// values), min_bits (unsigned minimum of the bit patterns), reduce_min (least lane), reduce_min_bits(m, a) (least
 /// bit pattern among the lanes in m, all ones when m is empty), widen (to two registers of doubles), load_first
 /// and transpose16; all (every lane set) for both types; Vec<double>::add and div (the contributions).
+
+#if defined(CAIRN_DETAIL_KERNEL_AVX512)
+CAIRN_DETAIL_TARGET_PUSH(CAIRN_DETAIL_TARGET_AVX512)
+namespace cairn::detail::avx512::simd {
+
 template <class T>
 struct Vec;
-
-// CAIRN_DENSITY_SCALAR_KERNELS forces the portable scalar fallback (to test it on any machine).
-#if defined(CAIRN_DENSITY_SCALAR_KERNELS)
-#define CAIRN_DETAIL_DENSITY_SCALAR 1
-#elif defined(__AVX512F__)
+inline constexpr bool fused = true;
 inline constexpr int register_count = 32;
 
 template <>
@@ -154,7 +156,17 @@ struct Vec<double> {
   static type div(type a, type b) noexcept { return _mm512_div_pd(a, b); }
 };
 
-#elif defined(__AVX__)
+}  // namespace cairn::detail::avx512::simd
+CAIRN_DETAIL_TARGET_POP
+#endif
+
+#if defined(CAIRN_DETAIL_KERNEL_AVX2)
+CAIRN_DETAIL_TARGET_PUSH(CAIRN_DETAIL_TARGET_AVX2)
+namespace cairn::detail::avx2::simd {
+
+template <class T>
+struct Vec;
+inline constexpr bool fused = true;
 inline constexpr int register_count = 16;
 
 template <>
@@ -166,11 +178,7 @@ struct Vec<float> {
   static type set1(float x) noexcept { return _mm256_set1_ps(x); }
   static type zero() noexcept { return _mm256_setzero_ps(); }
   static type sub(type a, type b) noexcept { return _mm256_sub_ps(a, b); }
-#if defined(__FMA__)
   static type mul_add(type a, type b, type c) noexcept { return _mm256_fmadd_ps(a, b, c); }
-#else
-  static type mul_add(type a, type b, type c) noexcept { return _mm256_add_ps(_mm256_mul_ps(a, b), c); }
-#endif
   static type sqrt(type a) noexcept { return _mm256_sqrt_ps(a); }
   using mask = __m256;
   static mask less(type a, type b) noexcept { return _mm256_cmp_ps(a, b, _CMP_LT_OQ); }
@@ -198,11 +206,7 @@ struct Vec<double> {
   static type set1(double x) noexcept { return _mm256_set1_pd(x); }
   static type zero() noexcept { return _mm256_setzero_pd(); }
   static type sub(type a, type b) noexcept { return _mm256_sub_pd(a, b); }
-#if defined(__FMA__)
   static type mul_add(type a, type b, type c) noexcept { return _mm256_fmadd_pd(a, b, c); }
-#else
-  static type mul_add(type a, type b, type c) noexcept { return _mm256_add_pd(_mm256_mul_pd(a, b), c); }
-#endif
   static type sqrt(type a) noexcept { return _mm256_sqrt_pd(a); }
   using mask = __m256d;
   static mask less(type a, type b) noexcept { return _mm256_cmp_pd(a, b, _CMP_LT_OQ); }
@@ -221,7 +225,21 @@ struct Vec<double> {
   }
 };
 
-#elif defined(__SSE2__) || defined(_M_X64) || (defined(_M_IX86_FP) && _M_IX86_FP >= 2)
+}  // namespace cairn::detail::avx2::simd
+CAIRN_DETAIL_TARGET_POP
+#endif
+
+#if defined(CAIRN_DETAIL_KERNEL_SSE2)
+// The compile-time baseline: no attribute (a build with -mfma fuses here too).
+namespace cairn::detail::sse2::simd {
+
+template <class T>
+struct Vec;
+#if defined(__FMA__)
+inline constexpr bool fused = true;
+#else
+inline constexpr bool fused = false;
+#endif
 inline constexpr int register_count = 16;
 
 template <>
@@ -288,7 +306,15 @@ struct Vec<double> {
   }
 };
 
-#elif defined(__ARM_NEON) && defined(__aarch64__)
+}  // namespace cairn::detail::sse2::simd
+#endif
+
+#if defined(CAIRN_DETAIL_KERNEL_NEON)
+namespace cairn::detail::neon::simd {
+
+template <class T>
+struct Vec;
+inline constexpr bool fused = true;
 inline constexpr int register_count = 32;
 
 template <>
@@ -341,11 +367,19 @@ struct Vec<double> {
   static void store_bits(std::uint64_t* p, type a) noexcept { vst1q_u64(p, vreinterpretq_u64_f64(a)); }
 };
 
-#else
-#define CAIRN_DETAIL_DENSITY_SCALAR 1
+}  // namespace cairn::detail::neon::simd
 #endif
 
-#if defined(CAIRN_DETAIL_DENSITY_SCALAR)
+namespace cairn::detail::scalar::simd {
+
+template <class T>
+struct Vec;
+// Fused where the build's baseline has FMA (explicitly, so that the compiler's contraction cannot decide).
+#if defined(__FMA__) || defined(__aarch64__)
+inline constexpr bool fused = true;
+#else
+inline constexpr bool fused = false;
+#endif
 inline constexpr int register_count = 16;
 
 /// Scalar fallback: one lane; the compiler may still vectorise the loops around it. No mask operations: the
@@ -359,9 +393,38 @@ struct Vec {
   static type set1(T x) noexcept { return x; }
   static type zero() noexcept { return T(0); }
   static type sub(type a, type b) noexcept { return a - b; }
-  static type mul_add(type a, type b, type c) noexcept { return a * b + c; }
+  static type mul_add(type a, type b, type c) noexcept {
+    if constexpr (fused) {
+      return std::fma(a, b, c);
+    } else {
+      return a * b + c;
+    }
+  }
   static type sqrt(type a) noexcept { return std::sqrt(a); }
 };
-#endif
 
-}  // namespace cairn::detail::simd
+}  // namespace cairn::detail::scalar::simd
+
+namespace cairn::detail {
+
+/// Whether the copy for `isa` fuses its multiply-adds (one rounding): results are bit-identical between copies
+/// that agree here, and may differ in the last bits between copies that do not.
+constexpr bool kernel_isa_fused(kernel_isa isa) noexcept {
+  switch (isa) {
+#if defined(CAIRN_DETAIL_KERNEL_AVX512)
+    case kernel_isa::avx512: return avx512::simd::fused;
+#endif
+#if defined(CAIRN_DETAIL_KERNEL_AVX2)
+    case kernel_isa::avx2: return avx2::simd::fused;
+#endif
+#if defined(CAIRN_DETAIL_KERNEL_SSE2)
+    case kernel_isa::sse2: return sse2::simd::fused;
+#endif
+#if defined(CAIRN_DETAIL_KERNEL_NEON)
+    case kernel_isa::neon: return neon::simd::fused;
+#endif
+    default: return scalar::simd::fused;
+  }
+}
+
+}  // namespace cairn::detail

@@ -1,0 +1,54 @@
+// Includes the header named by CAIRN_KERNEL_BODY once for every instruction set this build has kernels for
+// (kernel_isa.hpp), with CAIRN_KERNEL_NS naming the copy's namespace (avx512, avx2, sse2, neon, scalar: the body
+// opens cairn::detail::CAIRN_KERNEL_NS, whose `simd` is that instruction set's) and every function in between
+// compiled for its target. CAIRN_KERNEL_LAMBDA goes after each lambda's parameter list in a body (Clang does not
+// apply the target to lambdas). No include guard: included once per kernel header; undefines CAIRN_KERNEL_BODY.
+#include "cairn/core/detail/kernel_isa.hpp"
+
+#if !defined(CAIRN_KERNEL_BODY)
+#error "foreach_kernel_isa.hpp: define CAIRN_KERNEL_BODY to the header to include"
+#endif
+
+#if defined(CAIRN_DETAIL_KERNEL_AVX512)
+#define CAIRN_KERNEL_NS avx512
+#define CAIRN_KERNEL_LAMBDA CAIRN_DETAIL_LAMBDA_TARGET(CAIRN_DETAIL_TARGET_AVX512)
+CAIRN_DETAIL_TARGET_PUSH(CAIRN_DETAIL_TARGET_AVX512)
+#include CAIRN_KERNEL_BODY
+CAIRN_DETAIL_TARGET_POP
+#undef CAIRN_KERNEL_NS
+#undef CAIRN_KERNEL_LAMBDA
+#endif
+
+#if defined(CAIRN_DETAIL_KERNEL_AVX2)
+#define CAIRN_KERNEL_NS avx2
+#define CAIRN_KERNEL_LAMBDA CAIRN_DETAIL_LAMBDA_TARGET(CAIRN_DETAIL_TARGET_AVX2)
+CAIRN_DETAIL_TARGET_PUSH(CAIRN_DETAIL_TARGET_AVX2)
+#include CAIRN_KERNEL_BODY
+CAIRN_DETAIL_TARGET_POP
+#undef CAIRN_KERNEL_NS
+#undef CAIRN_KERNEL_LAMBDA
+#endif
+
+#if defined(CAIRN_DETAIL_KERNEL_SSE2)
+#define CAIRN_KERNEL_NS sse2
+#define CAIRN_KERNEL_LAMBDA
+#include CAIRN_KERNEL_BODY
+#undef CAIRN_KERNEL_NS
+#undef CAIRN_KERNEL_LAMBDA
+#endif
+
+#if defined(CAIRN_DETAIL_KERNEL_NEON)
+#define CAIRN_KERNEL_NS neon
+#define CAIRN_KERNEL_LAMBDA
+#include CAIRN_KERNEL_BODY
+#undef CAIRN_KERNEL_NS
+#undef CAIRN_KERNEL_LAMBDA
+#endif
+
+#define CAIRN_KERNEL_NS scalar
+#define CAIRN_KERNEL_LAMBDA
+#include CAIRN_KERNEL_BODY
+#undef CAIRN_KERNEL_NS
+#undef CAIRN_KERNEL_LAMBDA
+
+#undef CAIRN_KERNEL_BODY
