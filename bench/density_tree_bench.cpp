@@ -200,14 +200,14 @@ void BM_generic(benchmark::State& state) {
 
 // The two tile kernels on one 128 × 128 tile of distances, single thread: direct differences (the fast path's
 // kernel, PackedEuclidean) and ‖x‖² + ‖y‖² − 2·x·y with an Eigen GEMM for the dot products.
-template <class T>
-void BM_tile_direct(benchmark::State& state) {
+// (Kernel: PackedEuclidean of the copy of the kernels selected for this CPU.)
+template <class Kernel, class T>
+void tile_direct(benchmark::State& state) {
   const auto d = static_cast<std::size_t>(state.range(0));
   constexpr std::size_t B = 128;
   const Matrix<T> x = uniform_points<T>(2 * B, d);
-  cairn::detail::PackedEuclidean<T, false> packed(2 * B, d);
+  Kernel packed(2 * B, d);
   packed.pack(cairn::points(x), nullptr);
-  using Kernel = decltype(packed);
   std::vector<T> out(B * B);
   (void)cairn::bench::machine_limits();
   const double seconds = timed_loop(state, [&] {
@@ -224,6 +224,31 @@ void BM_tile_direct(benchmark::State& state) {
   state.counters["of_fma"] = pairs * 2.0 * static_cast<double>(d) /
                              ((sizeof(T) == 4 ? m.fp32_fma_gflops_per_core : m.fp64_fma_gflops_per_core) * 1e9) /
                              seconds;
+}
+
+template <class T>
+void BM_tile_direct(benchmark::State& state) {
+  namespace cd = cairn::detail;
+  switch (cd::active_kernel_isa()) {
+#if defined(CAIRN_DETAIL_KERNEL_AVX512)
+    case cd::kernel_isa::avx512:
+      return tile_direct<cd::avx512::PackedEuclidean<T, false>, T>(state);
+#endif
+#if defined(CAIRN_DETAIL_KERNEL_AVX2)
+    case cd::kernel_isa::avx2:
+      return tile_direct<cd::avx2::PackedEuclidean<T, false>, T>(state);
+#endif
+#if defined(CAIRN_DETAIL_KERNEL_SSE2)
+    case cd::kernel_isa::sse2:
+      return tile_direct<cd::sse2::PackedEuclidean<T, false>, T>(state);
+#endif
+#if defined(CAIRN_DETAIL_KERNEL_NEON)
+    case cd::kernel_isa::neon:
+      return tile_direct<cd::neon::PackedEuclidean<T, false>, T>(state);
+#endif
+    default:
+      return tile_direct<cd::scalar::PackedEuclidean<T, false>, T>(state);
+  }
 }
 
 template <class T>
@@ -350,5 +375,12 @@ BENCHMARK(BM_large)
     ->Iterations(1)
     ->UseRealTime()
     ->Unit(benchmark::kMillisecond);
+
+// The copy of the kernels this run uses (chosen from the CPU, or CAIRN_KERNEL_ISA), in the output's context.
+[[maybe_unused]] const bool kernel_isa_in_context = [] {
+  benchmark::AddCustomContext("kernel_isa",
+                              std::string(cairn::detail::kernel_isa_name(cairn::detail::active_kernel_isa())));
+  return true;
+}();
 
 BENCHMARK_MAIN();

@@ -9,7 +9,9 @@
 # binary without ODR clashes. The driver (default: scripts/ab/scene_ab.cpp, the 300 x 14 scene end to end)
 # alternates the two 200 times and prints both minima and how often B was faster. Uncommitted changes: pass
 # WORKTREE as a revision to use the working tree's include/.
-# AB_CXXFLAGS adds compiler flags (e.g. -DAB_SCALAR=double for tree_ab.cpp).
+# AB_CXXFLAGS adds compiler flags (e.g. -DAB_SCALAR=double for tree_ab.cpp). AB_MARCH replaces -march=native
+# (AB_MARCH= compiles for the baseline target, as a build without -march does; the kernels then pick their
+# instruction set at run time). To compare compiler flags rather than revisions, see scripts/ab/flags.sh.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
 a=${1:?revision A}; b=${2:?revision B}; driver=${3:-$root/scripts/ab/scene_ab.cpp}
@@ -27,7 +29,7 @@ variant() {  # variant REV NAME
 }
 variant "$a" a
 variant "$b" b
-g++ -std=c++20 -O3 -march=native -DNDEBUG ${AB_CXXFLAGS:-} -DCAIRN_SOURCE_DIR="\"$root\"" -I"$work/a/include" -I"$work/b/include" \
+g++ -std=c++20 -O3 ${AB_MARCH--march=native} -DNDEBUG ${AB_CXXFLAGS:-} -DCAIRN_SOURCE_DIR="\"$root\"" -I"$work/a/include" -I"$work/b/include" \
   -isystem /usr/include/eigen3 "$driver" -o "$work/ab"
 echo "A = $a, B = $b"
 "$work/ab"

@@ -40,8 +40,8 @@ const std::vector<cairn::detail::kernel_isa>& tested_kernel_isas() {
         list.push_back(isa);
         ran += " " + name;
       } else {
-        skipped += " " + name + (cairn::detail::kernel_isa_compiled(isa) ? " (not supported by this CPU)"
-                                                                          : " (not in this build)");
+        skipped += " " + name +
+                   (cairn::detail::kernel_isa_compiled(isa) ? " (not supported by this CPU)" : " (not in this build)");
       }
     }
     std::cout << "density-tree kernels tested:" << ran << "; skipped:" << (skipped.empty() ? " none" : skipped)
@@ -66,9 +66,9 @@ class KernelScope {
 };
 
 // Runs the rest of the test case once per tested copy of the kernels (a Catch2 generator), that copy selected.
-#define FOR_EACH_KERNEL_ISA()                                                                  \
-  const auto kernel_isa_under_test = GENERATE(from_range(tested_kernel_isas()));              \
-  const KernelScope kernel_scope(kernel_isa_under_test);                                       \
+#define FOR_EACH_KERNEL_ISA()                                                    \
+  const auto kernel_isa_under_test = GENERATE(from_range(tested_kernel_isas())); \
+  const KernelScope kernel_scope(kernel_isa_under_test);                         \
   INFO("kernels: " << std::string(cairn::detail::kernel_isa_name(kernel_isa_under_test)))
 
 // ---- data -----------------------------------------------------------------------------------------
@@ -617,8 +617,8 @@ std::pair<std::vector<std::size_t>, std::vector<double>> kernel_parents(const Co
   const auto m = to_matrix<T, Eigen::RowMajor>(x);
   std::vector<std::size_t> parent(n, none);
   std::vector<double> edge(n, 0.0);
-  cairn::detail::run_packed_nearest_denser<T, false>(cairn::detail::active_kernel_isa(), cairn::points(m),
-                                                     order.data(), threads, parent, edge);
+  cairn::detail::run_packed_nearest_denser<T, false>(cairn::detail::active_kernel_isa(), cairn::points(m), order.data(),
+                                                     threads, parent, edge);
   return {parent, edge};
 }
 
@@ -961,9 +961,11 @@ void require_copies_agree(const Coords& x, int threads) {
     const cairn::DensityTree reference = build(copies.front(), inverse_sum);
     require_consistent(reference);
     for (const auto isa : copies) {
-      const bool same_arithmetic = cairn::detail::kernel_isa_fused(isa) == cairn::detail::kernel_isa_fused(copies.front());
-      INFO(std::string(cairn::detail::kernel_isa_name(isa)) << " against "
-           << std::string(cairn::detail::kernel_isa_name(copies.front())) << (inverse_sum ? ", inverse_sum" : ", sum_inverse")
+      const bool same_arithmetic =
+          cairn::detail::kernel_isa_fused(isa) == cairn::detail::kernel_isa_fused(copies.front());
+      INFO(std::string(cairn::detail::kernel_isa_name(isa))
+           << " against " << std::string(cairn::detail::kernel_isa_name(copies.front()))
+           << (inverse_sum ? ", inverse_sum" : ", sum_inverse")
            << (same_arithmetic ? ", same arithmetic" : ", fused against unfused"));
       const cairn::DensityTree tree = build(isa, inverse_sum);
       REQUIRE(tree.order == reference.order);
@@ -974,7 +976,8 @@ void require_copies_agree(const Coords& x, int threads) {
       } else {
         for (std::size_t i = 0; i < n; ++i) {
           REQUIRE(std::abs(tree.density[i] - reference.density[i]) <= density_tolerance * reference.density[i]);
-          REQUIRE(std::abs(tree.edge_length[i] - reference.edge_length[i]) <= edge_tolerance * reference.edge_length[i]);
+          REQUIRE(std::abs(tree.edge_length[i] - reference.edge_length[i]) <=
+                  edge_tolerance * reference.edge_length[i]);
         }
       }
     }
@@ -1009,10 +1012,11 @@ TEST_CASE("DensityTree: the copy of the kernels is chosen and forced by name", "
   for (const auto isa : cairn::detail::all_kernel_isas) {
     CHECK(cairn::detail::parse_kernel_isa("test", "name", cairn::detail::kernel_isa_name(isa)) == isa);
   }
-  CHECK_THROWS_MATCHES(cairn::detail::parse_kernel_isa("cairn kernel selection", "environment CAIRN_KERNEL_ISA", "avx3"),
-                       cairn::invalid_input,
-                       Catch::Matchers::Message("cairn kernel selection: environment CAIRN_KERNEL_ISA = avx3: must be "
-                                                "one of avx512, avx2, neon, sse2, scalar"));
+  CHECK_THROWS_MATCHES(
+      cairn::detail::parse_kernel_isa("cairn kernel selection", "environment CAIRN_KERNEL_ISA", "avx3"),
+      cairn::invalid_input,
+      Catch::Matchers::Message("cairn kernel selection: environment CAIRN_KERNEL_ISA = avx3: must be "
+                               "one of avx512, avx2, neon, sse2, scalar"));
   for (const auto isa : cairn::detail::all_kernel_isas) {
     if (cairn::detail::kernel_isa_supported(isa)) continue;
     INFO(std::string(cairn::detail::kernel_isa_name(isa)));

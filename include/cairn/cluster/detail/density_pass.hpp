@@ -77,12 +77,14 @@ struct vector_contribution {
 };
 /// Whether this copy's Vec<double> has the operations of the vector contributions (AVX-512).
 template <class D>
-inline constexpr bool has_division = requires(typename D::type a) { D::div(a, a); };
-inline constexpr bool has_vector_contributions = has_division<simd::Vec<double>>;
+inline constexpr bool has_division = requires(typename D::type a) {
+  D::div(a, a);
+};
+inline constexpr bool has_vector_contributions = has_division<simd::Vec<double> >;
 template <>
 struct vector_contribution<InverseSum> {
   static constexpr bool available = has_vector_contributions;
-  template <class D = simd::Vec<double>>
+  template <class D = simd::Vec<double> >
   static typename D::type apply(typename D::type distance) noexcept {
     return distance;
   }
@@ -90,7 +92,7 @@ struct vector_contribution<InverseSum> {
 template <>
 struct vector_contribution<SumInverse> {
   static constexpr bool available = has_vector_contributions;
-  template <class D = simd::Vec<double>>
+  template <class D = simd::Vec<double> >
   static typename D::type apply(typename D::type distance) noexcept {  // δ > 0 ? 1 / δ : 0, as SumInverse's
     const auto positive = D::less(D::zero(), distance);
     return D::select(positive, D::div(D::set1(1.0), D::select(positive, distance, D::set1(1.0))), D::zero());
@@ -118,8 +120,8 @@ std::vector<double> canonical_density_sums(const Source& source, std::size_t n, 
   const std::size_t units = block_count(n, B);
   // Units in flight at most: enough that a thread delayed on one unit does not stall the others at once.
   const std::size_t window = std::min<std::size_t>(units, threads <= 1 ? 1 : 2 * static_cast<std::size_t>(threads) + 1);
-  std::vector<std::vector<double>> later(window);  // unit I's P(j, I) for j ≥ (I + 1)·B, at [j − (I + 1)·B]
-  std::vector<std::vector<double>> own(window);    // unit I's P(i, J) for its rows i, at [(J − I)·B + i − I·B]
+  std::vector<std::vector<double> > later(window);  // unit I's P(j, I) for j ≥ (I + 1)·B, at [j − (I + 1)·B]
+  std::vector<std::vector<double> > own(window);    // unit I's P(i, J) for its rows i, at [(J − I)·B + i − I·B]
 
   // Tile (I, J ≥ I): writes P(i, J) to rows_out[i − i_begin] for the rows of I; for J > I, P(j, I) to
   // columns_out[j − j_begin].

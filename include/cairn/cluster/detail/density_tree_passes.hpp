@@ -24,8 +24,8 @@ template <class T, bool Squared, class View, class Density, class SetDensities>
 void run_fast_density_tree_passes(kernel_isa isa, const View& view, const Density& policy, int threads,
                                   const SetDensities& set_densities, std::vector<std::size_t>& parent,
                                   std::vector<double>& edge) {
-  CAIRN_DETAIL_KERNEL_DISPATCH(isa, fast_density_tree_passes<T, Squared>(view, policy, threads, set_densities, parent,
-                                                                         edge))
+  CAIRN_DETAIL_KERNEL_DISPATCH(isa,
+                               fast_density_tree_passes<T, Squared>(view, policy, threads, set_densities, parent, edge))
 }
 
 /// packed_nearest_denser in the copy `isa` names.

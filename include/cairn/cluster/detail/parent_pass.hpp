@@ -245,7 +245,8 @@ void nearest_denser(const Source& source, std::size_t n, const std::size_t* inde
                     std::vector<std::size_t>& parent, std::vector<double>& edge) {
   using value_type = typename Source::value_type;
   const auto rank_of = [](std::size_t slot) CAIRN_KERNEL_LAMBDA { return slot; };
-  const auto block = [&](std::size_t slot0, std::size_t panel, value_type* out) CAIRN_KERNEL_LAMBDA { source.block(slot0, panel, out); };
+  const auto block = [&](std::size_t slot0, std::size_t panel, value_type* out)
+                         CAIRN_KERNEL_LAMBDA { source.block(slot0, panel, out); };
   if constexpr (requires { requires Source::scan_nearest; }) {
     if (source.uses_register_kernels()) {
       nearest_denser_scan(source, n, index, threads, parent, edge);
@@ -253,11 +254,10 @@ void nearest_denser(const Source& source, std::size_t n, const std::size_t* inde
     }
   }
   if constexpr (requires { requires Source::fused_nearest; }) {
-    const auto fused = [&]<bool Partial>(std::size_t slot0, std::size_t panel,
-                                         const lane_index_t<value_type>* candidate, value_type* best,
-                                         lane_index_t<value_type>* best_index, const std::size_t* valid) CAIRN_KERNEL_LAMBDA {
-      source.template nearest<Partial>(slot0, panel, candidate, best, best_index, valid);
-    };
+    const auto fused =
+        [&]<bool Partial>(std::size_t slot0, std::size_t panel, const lane_index_t<value_type>* candidate,
+                          value_type* best, lane_index_t<value_type>* best_index, const std::size_t* valid)
+            CAIRN_KERNEL_LAMBDA { source.template nearest<Partial>(slot0, panel, candidate, best, best_index, valid); };
     nearest_denser_rows<Source::rows, value_type>(n, rank_of, block, n, index, threads, parent, edge, fused);
   } else {
     nearest_denser_rows<Source::rows, value_type>(n, rank_of, block, n, index, threads, parent, edge);

@@ -43,7 +43,6 @@ inline void lane_tree_columns(double* block) noexcept {
 template <class T>
 using lane_index_t = std::conditional_t<sizeof(T) == 4, std::uint32_t, std::uint64_t>;
 
-
 // ---- distance sources -------------------------------------------------------------------------------
 //
 // A distance source gives δ(row, column) for a micro-block of `rows` consecutive rows (row0 a multiple of
@@ -53,7 +52,6 @@ using lane_index_t = std::conditional_t<sizeof(T) == 4, std::uint32_t, std::uint
 //   static constexpr bool symmetric;              // block(i, j) and block(j, i) give the same bits
 //   void block(std::size_t row0, std::size_t panel, value_type* out) const;   // out[r * 16 + l]
 // Entries whose row or column is ≥ n are unspecified (the passes never read them as distances).
-
 
 /// Any point view and metric: δ(row, column) = metric(point(index[row]), point(index[column])) in double.
 template <class View, class Metric>

@@ -5,9 +5,7 @@
 // apply the target to lambdas). No include guard: included once per kernel header; undefines CAIRN_KERNEL_BODY.
 #include "cairn/core/detail/kernel_isa.hpp"
 
-#if !defined(CAIRN_KERNEL_BODY)
-#error "foreach_kernel_isa.hpp: define CAIRN_KERNEL_BODY to the header to include"
-#endif
+#if defined(CAIRN_KERNEL_BODY)  // (included on its own, as the check that every header compiles does: nothing)
 
 #if defined(CAIRN_DETAIL_KERNEL_AVX512)
 #define CAIRN_KERNEL_NS avx512
@@ -52,3 +50,4 @@ CAIRN_DETAIL_TARGET_POP
 #undef CAIRN_KERNEL_LAMBDA
 
 #undef CAIRN_KERNEL_BODY
+#endif

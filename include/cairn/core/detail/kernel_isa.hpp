@@ -34,8 +34,8 @@
 #define CAIRN_DETAIL_TARGET_AVX2 "avx2,avx,fma,bmi,bmi2,popcnt"
 
 // CAIRN_DETAIL_TARGET_PUSH(features) … CAIRN_DETAIL_TARGET_POP: every function defined in between is compiled
-// for `features`. Clang does not apply the attribute to lambdas: kernel code writes CAIRN_KERNEL_LAMBDA after a lambda's
-// parameter list (empty for GCC, where the pragma covers lambdas).
+// for `features`. Clang does not apply the attribute to lambdas: kernel code writes CAIRN_KERNEL_LAMBDA after a
+// lambda's parameter list (empty for GCC, where the pragma covers lambdas).
 #define CAIRN_DETAIL_PRAGMA(x) _Pragma(#x)
 #if defined(__clang__)
 #define CAIRN_DETAIL_TARGET_PUSH(features) \
@@ -57,35 +57,40 @@
 // copy this build does not have), e.g. CAIRN_DETAIL_KERNEL_DISPATCH(isa, kernel<T>(x, y)) in cairn::detail.
 #if defined(CAIRN_DETAIL_KERNEL_AVX512)
 #define CAIRN_DETAIL_KERNEL_CASE_AVX512(...) \
-  case ::cairn::detail::kernel_isa::avx512: return ::cairn::detail::avx512::__VA_ARGS__;
+  case ::cairn::detail::kernel_isa::avx512:  \
+    return ::cairn::detail::avx512::__VA_ARGS__;
 #else
 #define CAIRN_DETAIL_KERNEL_CASE_AVX512(...)
 #endif
 #if defined(CAIRN_DETAIL_KERNEL_AVX2)
 #define CAIRN_DETAIL_KERNEL_CASE_AVX2(...) \
-  case ::cairn::detail::kernel_isa::avx2: return ::cairn::detail::avx2::__VA_ARGS__;
+  case ::cairn::detail::kernel_isa::avx2:  \
+    return ::cairn::detail::avx2::__VA_ARGS__;
 #else
 #define CAIRN_DETAIL_KERNEL_CASE_AVX2(...)
 #endif
 #if defined(CAIRN_DETAIL_KERNEL_SSE2)
 #define CAIRN_DETAIL_KERNEL_CASE_SSE2(...) \
-  case ::cairn::detail::kernel_isa::sse2: return ::cairn::detail::sse2::__VA_ARGS__;
+  case ::cairn::detail::kernel_isa::sse2:  \
+    return ::cairn::detail::sse2::__VA_ARGS__;
 #else
 #define CAIRN_DETAIL_KERNEL_CASE_SSE2(...)
 #endif
 #if defined(CAIRN_DETAIL_KERNEL_NEON)
 #define CAIRN_DETAIL_KERNEL_CASE_NEON(...) \
-  case ::cairn::detail::kernel_isa::neon: return ::cairn::detail::neon::__VA_ARGS__;
+  case ::cairn::detail::kernel_isa::neon:  \
+    return ::cairn::detail::neon::__VA_ARGS__;
 #else
 #define CAIRN_DETAIL_KERNEL_CASE_NEON(...)
 #endif
-#define CAIRN_DETAIL_KERNEL_DISPATCH(isa, ...)                                                                 \
-  switch (isa) {                                                                                               \
-    CAIRN_DETAIL_KERNEL_CASE_AVX512(__VA_ARGS__)                                                               \
-    CAIRN_DETAIL_KERNEL_CASE_AVX2(__VA_ARGS__)                                                                 \
-    CAIRN_DETAIL_KERNEL_CASE_SSE2(__VA_ARGS__)                                                                 \
-    CAIRN_DETAIL_KERNEL_CASE_NEON(__VA_ARGS__)                                                                 \
-    default: return ::cairn::detail::scalar::__VA_ARGS__;                                                      \
+#define CAIRN_DETAIL_KERNEL_DISPATCH(isa, ...)     \
+  switch (isa) {                                   \
+    CAIRN_DETAIL_KERNEL_CASE_AVX512(__VA_ARGS__)   \
+    CAIRN_DETAIL_KERNEL_CASE_AVX2(__VA_ARGS__)     \
+    CAIRN_DETAIL_KERNEL_CASE_SSE2(__VA_ARGS__)     \
+    CAIRN_DETAIL_KERNEL_CASE_NEON(__VA_ARGS__)     \
+    default:                                       \
+      return ::cairn::detail::scalar::__VA_ARGS__; \
   }
 
 namespace cairn::detail {
@@ -94,16 +99,21 @@ namespace cairn::detail {
 enum class kernel_isa : int { scalar, sse2, neon, avx2, avx512 };
 
 inline constexpr std::array<kernel_isa, 5> all_kernel_isas{kernel_isa::avx512, kernel_isa::avx2, kernel_isa::neon,
-                                                            kernel_isa::sse2, kernel_isa::scalar};  // widest first
+                                                           kernel_isa::sse2, kernel_isa::scalar};  // widest first
 
 /// The name used by CAIRN_KERNEL_ISA and in messages: "scalar", "sse2", "neon", "avx2" (AVX2 with FMA), "avx512".
 constexpr std::string_view kernel_isa_name(kernel_isa isa) noexcept {
   switch (isa) {
-    case kernel_isa::scalar: return "scalar";
-    case kernel_isa::sse2: return "sse2";
-    case kernel_isa::neon: return "neon";
-    case kernel_isa::avx2: return "avx2";
-    case kernel_isa::avx512: return "avx512";
+    case kernel_isa::scalar:
+      return "scalar";
+    case kernel_isa::sse2:
+      return "sse2";
+    case kernel_isa::neon:
+      return "neon";
+    case kernel_isa::avx2:
+      return "avx2";
+    case kernel_isa::avx512:
+      return "avx512";
   }
   return "unknown";
 }
@@ -111,20 +121,26 @@ constexpr std::string_view kernel_isa_name(kernel_isa isa) noexcept {
 /// Whether this build has a copy of the kernels for `isa`.
 constexpr bool kernel_isa_compiled(kernel_isa isa) noexcept {
   switch (isa) {
-    case kernel_isa::scalar: return true;
+    case kernel_isa::scalar:
+      return true;
 #if defined(CAIRN_DETAIL_KERNEL_SSE2)
-    case kernel_isa::sse2: return true;
+    case kernel_isa::sse2:
+      return true;
 #endif
 #if defined(CAIRN_DETAIL_KERNEL_NEON)
-    case kernel_isa::neon: return true;
+    case kernel_isa::neon:
+      return true;
 #endif
 #if defined(CAIRN_DETAIL_KERNEL_AVX2)
-    case kernel_isa::avx2: return true;
+    case kernel_isa::avx2:
+      return true;
 #endif
 #if defined(CAIRN_DETAIL_KERNEL_AVX512)
-    case kernel_isa::avx512: return true;
+    case kernel_isa::avx512:
+      return true;
 #endif
-    default: return false;
+    default:
+      return false;
   }
 }
 

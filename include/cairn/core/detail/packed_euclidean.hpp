@@ -316,7 +316,7 @@ class PackedEuclidean {
   /// and column_lanes[p·256 + r·16 + l] += c with c = contribution(double(δ)) — the same additions in the same order as
   /// add_contributions after block(), with neither the distances nor the row lanes going through memory. `contribution`
   /// maps a register of doubles.
-  template <class Contribution, class D = simd::Vec<double>>  // D a parameter: only instantiated on AVX-512
+  template <class Contribution, class D = simd::Vec<double> >  // D a parameter: only instantiated on AVX-512
   void accumulate(std::size_t row0, std::size_t panel0, std::size_t p_begin, std::size_t p_end,
                   std::size_t last_columns, double* row_lanes, double* column_lanes,
                   const Contribution& contribution) const noexcept requires accumulate_fused {
@@ -347,12 +347,13 @@ class PackedEuclidean {
           lanes[r][v] = D::add(lanes[r][v], c);
           D::store(columns + r * L + v * W, D::add(D::load(columns + r * L + v * W), c));
         };
-        compute_rows<R, !Squared>(row0 + h, panel0 + p, [&](std::size_t r, std::size_t, vector_type distance) CAIRN_KERNEL_LAMBDA {
-          typename D::type low, high;  // the 16 floats as two registers of doubles
-          V::widen(distance, low, high);
-          add(r, 0, contribution(low));
-          add(r, 1, contribution(high));
-        });
+        compute_rows<R, !Squared>(row0 + h, panel0 + p,
+                                  [&](std::size_t r, std::size_t, vector_type distance) CAIRN_KERNEL_LAMBDA {
+                                    typename D::type low, high;  // the 16 floats as two registers of doubles
+                                    V::widen(distance, low, high);
+                                    add(r, 0, contribution(low));
+                                    add(r, 1, contribution(high));
+                                  });
       };
       const std::size_t full_end = last_columns < L ? p_end - 1 : p_end;
       for (std::size_t p = p_begin; p < full_end; ++p) step.template operator()<false>(p);

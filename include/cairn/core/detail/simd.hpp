@@ -412,18 +412,23 @@ namespace cairn::detail {
 constexpr bool kernel_isa_fused(kernel_isa isa) noexcept {
   switch (isa) {
 #if defined(CAIRN_DETAIL_KERNEL_AVX512)
-    case kernel_isa::avx512: return avx512::simd::fused;
+    case kernel_isa::avx512:
+      return avx512::simd::fused;
 #endif
 #if defined(CAIRN_DETAIL_KERNEL_AVX2)
-    case kernel_isa::avx2: return avx2::simd::fused;
+    case kernel_isa::avx2:
+      return avx2::simd::fused;
 #endif
 #if defined(CAIRN_DETAIL_KERNEL_SSE2)
-    case kernel_isa::sse2: return sse2::simd::fused;
+    case kernel_isa::sse2:
+      return sse2::simd::fused;
 #endif
 #if defined(CAIRN_DETAIL_KERNEL_NEON)
-    case kernel_isa::neon: return neon::simd::fused;
+    case kernel_isa::neon:
+      return neon::simd::fused;
 #endif
-    default: return scalar::simd::fused;
+    default:
+      return scalar::simd::fused;
   }
 }
 
