@@ -5,7 +5,7 @@
 #   scripts/ab/flags.sh scene                     # the 300 x 14 scene, tree + 2 pruning passes
 #   scripts/ab/flags.sh scene_tree                # its tree alone
 #   scripts/ab/flags.sh tree 20000 16 1           # a random 20000 x 16 float tree on 1 thread
-#   AB_CXXFLAGS=-DAB_SCALAR=double scripts/ab/flags.sh tree 20000 16 1
+#   AB_CXXFLAGS=-DAB_SCALAR=double AB_TRIALS=15 scripts/ab/flags.sh tree 20000 16 1   (AB_TRIALS: paired trials)
 #   FLAGS_A="-O3" FLAGS_B="-O3 -march=native" scripts/ab/flags.sh scene
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)

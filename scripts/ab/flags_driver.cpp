@@ -28,7 +28,8 @@ int main(int argc, char** argv) {
   const std::string workload = argc > 1 ? argv[1] : "scene";
   const long n = argc > 2 ? std::atol(argv[2]) : 20000, d = argc > 3 ? std::atol(argv[3]) : 16;
   const int threads = argc > 4 ? std::atoi(argv[4]) : 1;
-  const int trials = workload == "tree" ? 7 : 40;
+  const char* requested = std::getenv("AB_TRIALS");  // paired trials (default 7 for a tree, 40 for the scene)
+  const int trials = requested != nullptr ? std::atoi(requested) : workload == "tree" ? 7 : 40;
   double best_a = 1e300, best_b = 1e300;
   int b_faster = 0;
   for (int t = 0; t < trials; ++t) {
