@@ -29,6 +29,16 @@
 #define CAIRN_DETAIL_KERNEL_NEON 1
 #endif
 
+// A copy whose features the build's own flags already enable (e.g. -march=native on an AVX-512 machine) is compiled
+// without the attribute, exactly as the rest of the build.
+#if defined(__AVX512F__) && defined(__AVX512VL__) && defined(__AVX512BW__) && defined(__AVX512DQ__) && \
+    defined(__AVX2__) && defined(__FMA__) && defined(__BMI__) && defined(__BMI2__) && defined(__POPCNT__)
+#define CAIRN_DETAIL_AVX512_IN_BASELINE 1
+#endif
+#if defined(__AVX2__) && defined(__FMA__) && defined(__BMI__) && defined(__BMI2__) && defined(__POPCNT__)
+#define CAIRN_DETAIL_AVX2_IN_BASELINE 1
+#endif
+
 // Target strings (features the copy may use; the CPU check tests each of them).
 #define CAIRN_DETAIL_TARGET_AVX512 "avx512f,avx512vl,avx512bw,avx512dq,avx2,avx,fma,bmi,bmi2,popcnt"
 #define CAIRN_DETAIL_TARGET_AVX2 "avx2,avx,fma,bmi,bmi2,popcnt"

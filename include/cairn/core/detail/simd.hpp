@@ -34,7 +34,9 @@
 /// and transpose16; all (every lane set) for both types; Vec<double>::add and div (the contributions).
 
 #if defined(CAIRN_DETAIL_KERNEL_AVX512)
+#if !defined(CAIRN_DETAIL_AVX512_IN_BASELINE)
 CAIRN_DETAIL_TARGET_PUSH(CAIRN_DETAIL_TARGET_AVX512)
+#endif
 namespace cairn::detail::avx512::simd {
 
 template <class T>
@@ -157,11 +159,15 @@ struct Vec<double> {
 };
 
 }  // namespace cairn::detail::avx512::simd
+#if !defined(CAIRN_DETAIL_AVX512_IN_BASELINE)
 CAIRN_DETAIL_TARGET_POP
+#endif
 #endif
 
 #if defined(CAIRN_DETAIL_KERNEL_AVX2)
+#if !defined(CAIRN_DETAIL_AVX2_IN_BASELINE)
 CAIRN_DETAIL_TARGET_PUSH(CAIRN_DETAIL_TARGET_AVX2)
+#endif
 namespace cairn::detail::avx2::simd {
 
 template <class T>
@@ -226,7 +232,9 @@ struct Vec<double> {
 };
 
 }  // namespace cairn::detail::avx2::simd
+#if !defined(CAIRN_DETAIL_AVX2_IN_BASELINE)
 CAIRN_DETAIL_TARGET_POP
+#endif
 #endif
 
 #if defined(CAIRN_DETAIL_KERNEL_SSE2)
