@@ -8,12 +8,9 @@
 #define CAIRN_CLUSTER_DETAIL_DENSITY_PASS_HPP
 
 #include <algorithm>
-#include <atomic>
 #include <bit>
-#include <condition_variable>
 #include <cstddef>
 #include <cstdint>
-#include <mutex>
 #include <vector>
 
 #include "cairn/cluster/density.hpp"
@@ -107,8 +104,8 @@ struct vector_contribution<SumInverse> {
 /// sums wherever they are. Each unordered pair is evaluated once. Work unit I is the tile row (I, J ≥ I): it
 /// computes P(i, J) for the rows of block I and P(j, I) for every later column j, into buffers. Units are claimed
 /// in ascending order and retired strictly in that order (adding the buffered P(j, I) to the later rows' sums,
-/// then P(i, I), P(i, I+1), … to the rows of I), so the sums do not depend on the scheduling. No barrier: a unit
-/// waits only when it runs `window` units ahead of the oldest unfinished one.
+/// then P(i, I), P(i, I+1), … to the rows of I), so the sums do not depend on the scheduling: core's
+/// ordered_parallel_for, whose unit waits only when it runs `window` units ahead of the oldest unfinished one.
 /// O(n²) evaluations; memory O(n) + 2·window·n doubles + per-thread scratch (~35 KB of stack).
 template <class Source, class Policy>
 std::vector<double> canonical_density_sums(const Source& source, std::size_t n, const Policy& policy, int threads) {
@@ -119,7 +116,8 @@ std::vector<double> canonical_density_sums(const Source& source, std::size_t n, 
   std::vector<double> sum(n, 0.0);  // P(i, 0) + … + P(i, J) once units 0 … J have retired
   const std::size_t units = block_count(n, B);
   // Units in flight at most: enough that a thread delayed on one unit does not stall the others at once.
-  const std::size_t window = std::min<std::size_t>(units, threads <= 1 ? 1 : 2 * static_cast<std::size_t>(threads) + 1);
+  const std::size_t window = std::max<std::size_t>(
+      1, std::min<std::size_t>(units, threads <= 1 ? 1 : 2 * static_cast<std::size_t>(threads) + 1));
   std::vector<std::vector<double> > later(window);  // unit I's P(j, I) for j ≥ (I + 1)·B, at [j − (I + 1)·B]
   std::vector<std::vector<double> > own(window);    // unit I's P(i, J) for its rows i, at [(J − I)·B + i − I·B]
 
@@ -192,55 +190,26 @@ std::vector<double> canonical_density_sums(const Source& source, std::size_t n, 
     }
   };
 
-  std::mutex mutex;
-  std::condition_variable retired_changed;
-  std::size_t retired = 0;  // units 0 … retired−1 are folded into sum
-  std::vector<unsigned char> done(units, 0);
-  bool failed = false;
-  std::atomic<std::size_t> next{0};
-
-  auto retire = [&](std::size_t U) CAIRN_KERNEL_LAMBDA {  // called in ascending U, under the mutex
-    const std::size_t first_later = (U + 1) * B;
-    const double* buffer = later[U % window].data();
-    for (std::size_t j = first_later; j < n; ++j) sum[j] += buffer[j - first_later];
-    const double* mine = own[U % window].data();
-    const std::size_t rows = std::min(n, first_later) - U * B;
-    for (std::size_t J = U; J < units; ++J, mine += B) {
-      for (std::size_t r = 0; r < rows; ++r) sum[U * B + r] += mine[r];
-    }
-  };
-
-  parallel_for(
-      units,
-      [&](std::size_t) CAIRN_KERNEL_LAMBDA {
-        const std::size_t I = next.fetch_add(1);  // claimed in ascending order, whatever order parallel_for runs
-        {
-          std::unique_lock lock(mutex);
-          retired_changed.wait(lock, [&] { return failed || I < retired + window; });
-          if (failed) return;
+  ordered_parallel_for(
+      units, window,
+      [&](std::size_t I, std::size_t slot) CAIRN_KERNEL_LAMBDA {  // tile row (I, J ≥ I) into slot I % window
+        std::vector<double>& buffer = later[slot];
+        buffer.resize(n - std::min(n, (I + 1) * B));
+        std::vector<double>& rows = own[slot];
+        rows.resize((units - I) * B);
+        for (std::size_t J = I; J < units; ++J) {
+          tile(I, J, rows.data() + (J - I) * B, J > I ? buffer.data() + (J - I - 1) * B : nullptr);
         }
-        try {
-          std::vector<double>& buffer = later[I % window];
-          buffer.resize(n - std::min(n, (I + 1) * B));
-          std::vector<double>& rows = own[I % window];
-          rows.resize((units - I) * B);
-          for (std::size_t J = I; J < units; ++J) {
-            tile(I, J, rows.data() + (J - I) * B, J > I ? buffer.data() + (J - I - 1) * B : nullptr);
-          }
-        } catch (...) {
-          {
-            std::lock_guard lock(mutex);
-            failed = true;
-          }
-          retired_changed.notify_all();
-          throw;
+      },
+      [&](std::size_t I) CAIRN_KERNEL_LAMBDA {  // ascending I: unit I's buffered partials into the sums
+        const std::size_t first_later = (I + 1) * B;
+        const double* buffer = later[I % window].data();
+        for (std::size_t j = first_later; j < n; ++j) sum[j] += buffer[j - first_later];
+        const double* mine = own[I % window].data();
+        const std::size_t rows = std::min(n, first_later) - I * B;
+        for (std::size_t J = I; J < units; ++J, mine += B) {
+          for (std::size_t r = 0; r < rows; ++r) sum[I * B + r] += mine[r];
         }
-        {
-          std::lock_guard lock(mutex);
-          done[I] = 1;
-          while (retired < units && done[retired]) retire(retired++);
-        }
-        retired_changed.notify_all();
       },
       threads);
   return sum;
