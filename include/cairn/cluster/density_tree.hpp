@@ -72,8 +72,7 @@ struct DensityTree {
   /// ~35 KB of stack per thread. Never an n × n matrix.
   /// Throws cairn::invalid_input for an empty set, inconsistent dimensions, non-finite coordinates, a negative
   /// thread count, or a policy that returns NaN; rethrows what the metric or the policy throws.
-  template <PointSet S, class Metric = Euclidean, DensityPolicy Density = InverseSum>
-  requires MetricFor<Metric, point_set_point_t<S>>
+  template <class S, class Metric = Euclidean, DensityPolicy Density = InverseSum>
   explicit DensityTree(const S& points, Metric metric = {}, Density policy = {}, DensityTreeOptions options = {});
 
   [[nodiscard]] std::size_t size() const noexcept { return parent.size(); }
@@ -177,20 +176,23 @@ void build_density_tree_fast(DensityTree& tree, const View& view, const Density&
 
 }  // namespace detail
 
-template <PointSet S, class Metric, DensityPolicy Density>
-requires MetricFor<Metric, point_set_point_t<S>> DensityTree::DensityTree(const S& points, Metric metric,
-                                                                          Density policy, DensityTreeOptions options) {
-  const auto& view = cairn::points(points);
-  detail::validate_points("cairn::DensityTree", "points", view);
-  if (options.threads.count < 0) {
-    detail::throw_invalid("cairn::DensityTree", "options.threads.count", options.threads.count, "must be >= 0");
-  }
-  const int threads = resolve_threads(options.threads.count);
-  if constexpr (DensityTreeFastPath<S, Metric>) {
-    detail::build_density_tree_fast<point_set_scalar_t<S>, std::same_as<Metric, SquaredEuclidean>>(*this, view, policy,
-                                                                                                   threads);
-  } else {
-    detail::build_density_tree_generic(*this, view, metric, policy, threads);
+// Constrained by detail::check_point_set rather than `requires`, so that points or a metric that do not fit give one
+// error naming the missing requirement instead of "no matching constructor".
+template <class S, class Metric, DensityPolicy Density>
+DensityTree::DensityTree(const S& points, Metric metric, Density policy, DensityTreeOptions options) {
+  if constexpr (detail::check_point_set<S, Metric>()) {
+    const auto& view = cairn::points(points);
+    detail::validate_points("cairn::DensityTree", "points", view);
+    if (options.threads.count < 0) {
+      detail::throw_invalid("cairn::DensityTree", "options.threads.count", options.threads.count, "must be >= 0");
+    }
+    const int threads = resolve_threads(options.threads.count);
+    if constexpr (DensityTreeFastPath<S, Metric>) {
+      detail::build_density_tree_fast<point_set_scalar_t<S>, std::same_as<Metric, SquaredEuclidean>>(*this, view,
+                                                                                                     policy, threads);
+    } else {
+      detail::build_density_tree_generic(*this, view, metric, policy, threads);
+    }
   }
 }
 

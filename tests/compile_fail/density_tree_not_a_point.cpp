@@ -1,0 +1,22 @@
+// cairn::DensityTree itself, given a range of a type that is neither a cairn point nor given with a metric: the
+// constructor's entry check reports the missing requirement once.
+// EXPECT: the point type is not a cairn point, and the metric cannot measure it
+#include <string>
+#include <vector>
+
+#include <cairn/cluster/density_tree.hpp>
+
+struct Keypoint {
+  std::string name;
+};
+
+int main() {
+  const std::vector<Keypoint> keypoints{{"a"}, {"b"}};
+#ifdef CAIRN_COMPILE_FAIL_FIXED  // the same call with a metric for the type compiles
+  const cairn::DensityTree tree(keypoints,
+                                [](const Keypoint& a, const Keypoint& b) { return a.name == b.name ? 0.0 : 1.0; });
+#else
+  const cairn::DensityTree tree(keypoints);
+#endif
+  return static_cast<int>(tree.size());
+}
