@@ -9,7 +9,7 @@
 
 #include <cairn/cluster/density_mst.hpp>
 #include <cairn/datasets/synthetic_scenes.hpp>
-#include <cairn/cluster/train.hpp>
+#include <cairn/cluster/density_mst_training.hpp>
 
 namespace {
 

@@ -15,7 +15,7 @@
 #include <vector>
 
 #include <cairn/cluster/density_mst.hpp>
-#include <cairn/cluster/train.hpp>
+#include <cairn/cluster/density_mst_training.hpp>
 #include <cairn/io.hpp>
 
 #include "cli_support.hpp"

@@ -19,7 +19,7 @@
 #include <cairn/cluster.hpp>
 #include <cairn/datasets.hpp>
 #include <cairn/measure.hpp>
-#include <cairn/cluster/train.hpp>
+#include <cairn/cluster/density_mst_training.hpp>
 #include <cairn/io/csv.hpp>
 
 namespace {

@@ -24,7 +24,7 @@
 #include <cairn/cluster.hpp>
 #include <cairn/datasets.hpp>
 #include <cairn/measure.hpp>
-#include <cairn/cluster/train.hpp>
+#include <cairn/cluster/density_mst_training.hpp>
 #include <cairn/io/csv.hpp>
 
 namespace {
@@ -508,7 +508,8 @@ paper's error, the mean |clusters − objects| per scene.
                               {"breast cancer", settings.sklearn_dir + "/breast_cancer.csv"}};
   if (!settings.digits.empty()) sources.push_back({"digits", settings.digits});
   out << "\n## Real data sets (scikit-learn's bundled CSV files)\n\n"
-      << "Each data set is one scene; `cairn::train_density_mst` gets only its number of classes as the expected count ("
+      << "Each data set is one scene; `cairn::train_density_mst` gets only its number of classes as the expected count "
+         "("
       << settings.seeds << " seeds, " << settings.max_evaluations
       << " evaluations at most; the search stops at the first parameter set that finds exactly that many clusters). "
          "The ARI of that clustering against the classes is reported as the mean and [min, max] over the seeds. For "

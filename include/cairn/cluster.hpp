@@ -5,4 +5,4 @@
 #include "cairn/cluster/density_tree.hpp"
 #include "cairn/cluster/density_mst.hpp"
 #include "cairn/cluster/density_mst_clusterer.hpp"
-#include "cairn/cluster/train.hpp"
+#include "cairn/cluster/density_mst_training.hpp"

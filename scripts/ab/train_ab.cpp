@@ -4,9 +4,10 @@
 // visited the same search (same parameters, error, evaluations, iterations and runs). A is a revision before the
 // training API was renamed (cairn::train), B one after (cairn::train_density_mst):
 //   scripts/ab/run.sh b8ba666 HEAD scripts/ab/train_ab.cpp
+// A = a revision before the training header was renamed (cluster/train.hpp), B = one after it.
 #include <cairn_a/cluster/train.hpp>
 #include <cairn_a/datasets/synthetic_scenes.hpp>
-#include <cairn_b/cluster/train.hpp>
+#include <cairn_b/cluster/density_mst_training.hpp>
 #include <cairn_b/datasets/synthetic_scenes.hpp>
 #include <algorithm>
 #include <ctime>

@@ -1,5 +1,6 @@
-// Internals of the density-MST training (cairn/cluster/train.hpp): the scene scorer that re-prunes prepared trees
-// for one parameter set, the unit cube ↔ parameters map, and the glue that hands the scorer to cairn::nelder_mead.
+// Internals of the density-MST training (cairn/cluster/density_mst_training.hpp): the scene scorer that re-prunes
+// prepared trees for one parameter set, the unit cube ↔ parameters map, and the glue that hands the scorer to
+// cairn::nelder_mead.
 #pragma once
 
 #include <algorithm>

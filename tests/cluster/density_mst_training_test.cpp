@@ -1,4 +1,4 @@
-// Tests for include/cairn/cluster/train.hpp: training the density-MST parameters from object counts
+// Tests for include/cairn/cluster/density_mst_training.hpp: training the density-MST parameters from object counts
 // (Mundhenk et al. 2004 §2.3) and from labels (adjusted Rand index), on small separable scenes.
 #include <cmath>
 #include <cstddef>
@@ -10,7 +10,7 @@
 
 #include <Eigen/Core>
 
-#include "cairn/cluster/train.hpp"
+#include "cairn/cluster/density_mst_training.hpp"
 #include "cairn/datasets.hpp"
 #include "cairn/core/random.hpp"
 #include "support/catch.hpp"
