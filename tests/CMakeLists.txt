@@ -108,9 +108,9 @@ endforeach()
 
 # Every ```cpp block of docs/*.md and README.md compiles (front end only) with the project's include path, unless
 # marked <!-- fragment --> on the line before it (cmake/check_doc_blocks.cmake). Pages listed in
-# CAIRN_DOC_BLOCKS_PENDING still have illustrations that are neither marked nor complete; remove a page from the
-# list once its blocks compile or are marked.
-set(CAIRN_DOC_BLOCKS_PENDING cli density_mst density_tree roc README)
+# CAIRN_DOC_BLOCKS_PENDING (none now) would list pages whose illustrations are neither marked nor complete; keep it
+# empty.
+set(CAIRN_DOC_BLOCKS_PENDING)
 set(CAIRN_DOC_BLOCK_FLAGS ${CAIRN_COMPILE_FAIL_FLAGS} -I${PROJECT_SOURCE_DIR}/bench -I${PROJECT_SOURCE_DIR}/examples/cli)
 string(REPLACE ";" "\\;" CAIRN_DOC_BLOCK_FLAGS_ARG "${CAIRN_DOC_BLOCK_FLAGS}")
 file(GLOB CAIRN_DOC_PAGES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/docs/*.md)

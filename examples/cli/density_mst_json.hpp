@@ -39,14 +39,14 @@ inline nlohmann::json density_mst_parameters_to_json(const DensityMstParameters&
 inline DensityMstParameters density_mst_parameters_from_json(const nlohmann::json& json, std::string_view source,
                                                              DensityMstParameters base = {}) {
   const std::string where = std::string(source);
-  if (!json.is_object()) detail::throw_invalid(where, "parameters", "must be a JSON object");
+  if (!json.is_object()) throw_invalid_input(where, "parameters", "must be a JSON object");
   static constexpr std::string_view keys[] = {"C1", "K1", "L1", "C2", "K2", "L2", "min_members", "passes", "density"};
   for (const auto& item : json.items()) {
     bool known = false;
     for (const auto k : keys) known = known || item.key() == k;
     if (!known) {
-      detail::throw_invalid(where, "key", "\"" + item.key() + "\"",
-                            "is not a parameter (expected C1 K1 L1 C2 K2 L2 min_members passes density)");
+      throw_invalid_input(where, "key", "\"" + item.key() + "\"",
+                          "is not a parameter (expected C1 K1 L1 C2 K2 L2 min_members passes density)");
     }
   }
   const auto number = [&](const char* key, double& target, bool allow_inf) {
@@ -57,7 +57,7 @@ inline DensityMstParameters density_mst_parameters_from_json(const nlohmann::jso
     } else if (allow_inf && v.is_string() && (v.get<std::string>() == "inf" || v.get<std::string>() == "+inf")) {
       target = DensityMstParameters::no_limit;
     } else {
-      detail::throw_invalid(where, key, v.dump(), allow_inf ? "must be a number or \"inf\"" : "must be a number");
+      throw_invalid_input(where, key, v.dump(), allow_inf ? "must be a number or \"inf\"" : "must be a number");
     }
   };
   number("C1", base.C1, false);
@@ -69,29 +69,29 @@ inline DensityMstParameters density_mst_parameters_from_json(const nlohmann::jso
   number("min_members", base.min_members, false);
   if (json.contains("passes")) {
     const auto& v = json.at("passes");
-    if (!v.is_number_integer()) detail::throw_invalid(where, "passes", v.dump(), "must be an integer");
+    if (!v.is_number_integer()) throw_invalid_input(where, "passes", v.dump(), "must be an integer");
     const auto passes = v.get<long long>();
-    if (passes < 1 || passes > 1000) detail::throw_invalid(where, "passes", passes, "must be in [1, 1000]");
+    if (passes < 1 || passes > 1000) throw_invalid_input(where, "passes", passes, "must be in [1, 1000]");
     base.passes = static_cast<int>(passes);
   }
   if (json.contains("density")) {
     const auto& v = json.at("density");
-    if (!v.is_string()) detail::throw_invalid(where, "density", v.dump(), "must be \"inverse_sum\" or \"sum_inverse\"");
+    if (!v.is_string()) throw_invalid_input(where, "density", v.dump(), "must be \"inverse_sum\" or \"sum_inverse\"");
     base.density = parse_density_kind(v.get<std::string>(), where);
   }
-  detail::validate_density_mst_parameters(where, base);
+  validate(base, where);
   return base;
 }
 
 /// Reads a parameters file written by density_mst_parameters_to_json (cairn train --output).
 inline DensityMstParameters read_density_mst_parameters(const std::string& path, DensityMstParameters base = {}) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) detail::throw_invalid("cairn", "params file", "\"" + path + "\"", "cannot be opened");
+  if (!in) throw_invalid_input("cairn", "params file", "\"" + path + "\"", "cannot be opened");
   nlohmann::json json;
   try {
     in >> json;
   } catch (const nlohmann::json::parse_error& e) {
-    detail::throw_invalid(path, "JSON", std::string(e.what()), "is not valid JSON");
+    throw_invalid_input(path, "JSON", std::string(e.what()), "is not valid JSON");
   }
   return density_mst_parameters_from_json(json, path, base);
 }
@@ -99,9 +99,9 @@ inline DensityMstParameters read_density_mst_parameters(const std::string& path,
 /// Writes the parameters as pretty JSON (2-space indent) with a final newline.
 inline void write_density_mst_parameters(const std::string& path, const DensityMstParameters& p) {
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out) detail::throw_invalid("cairn", "output file", "\"" + path + "\"", "cannot be opened for writing");
+  if (!out) throw_invalid_input("cairn", "output file", "\"" + path + "\"", "cannot be opened for writing");
   out << density_mst_parameters_to_json(p).dump(2) << '\n';
-  if (!out) detail::throw_invalid("cairn", "output file", "\"" + path + "\"", "could not be written");
+  if (!out) throw_invalid_input("cairn", "output file", "\"" + path + "\"", "could not be written");
 }
 
 }  // namespace cairn::cli

@@ -221,7 +221,7 @@ struct Dataset {
 /// cancer; digits has none), then rows of features with the integer class last.
 Dataset read_sklearn_csv(const std::string& path, const std::string& name) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) cairn::detail::throw_invalid("example_evaluation", "dataset", path, "cannot be opened");
+  if (!in) cairn::throw_invalid_input("example_evaluation", "dataset", path, "cannot be opened");
   std::stringstream buffer;
   buffer << in.rdbuf();
   std::string text = buffer.str();
@@ -241,9 +241,9 @@ Dataset read_sklearn_csv(const std::string& path, const std::string& name) {
   const auto table = cairn::io::parse_csv(text, path, {.header = cairn::io::CsvHeader::absent});
   if (samples >= 0 &&
       (table.rows != static_cast<std::size_t>(samples) || table.cols != static_cast<std::size_t>(features) + 1)) {
-    cairn::detail::throw_invalid("example_evaluation", path,
-                                 std::to_string(table.rows) + " x " + std::to_string(table.cols),
-                                 "does not match its first line " + first);
+    cairn::throw_invalid_input("example_evaluation", path,
+                               std::to_string(table.rows) + " x " + std::to_string(table.cols),
+                               "does not match its first line " + first);
   }
   Dataset d;
   d.name = name;

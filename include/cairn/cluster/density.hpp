@@ -36,7 +36,7 @@ struct SumInverse {
   static constexpr const char* name = "sum_inverse";
   // Quiet comparisons and a division by a safe value, then a select: nothing here can raise an FP exception, so
   // GCC if-converts and vectorises the density pass's loop over it (with `distance > 0.0 ? 1.0 / distance : 0.0`
-  // it keeps a scalar division per pair: 16x slower on Zen 5).
+  // it keeps a scalar division per pair; docs/density_tree.md has the measurement).
   static double contribution(double distance) noexcept {
     const bool positive = std::isgreater(distance, 0.0);
     const double inverse = 1.0 / (positive ? distance : 1.0);

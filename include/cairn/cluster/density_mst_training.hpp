@@ -163,9 +163,9 @@ struct DensityMstTrainingOptions {
   Threads threads{};  // scenes are pruned in parallel; results do not depend on it
   std::function<void(const DensityMstTrainingProgress&)> progress{};
   /// Parallel grain: each block of the parallel-for over scenes holds consecutive scenes with at least this many
-  /// points in total. One evaluation costs ≈ 12–25 ns per point, so the default block is ≈ 0.5 ms of work: the
-  /// paper-sized problem (80 × 300 points) runs on one thread, larger ones in blocks big enough to pay for the
-  /// fork–join of every evaluation. Only speed depends on it; results never do.
+  /// points in total. The default makes a block about half a millisecond of re-pruning (docs/density_mst.md has the
+  /// cost per point), so the paper-sized problem (80 × 300 points) runs on one thread and larger ones in blocks big
+  /// enough to pay for the hand-off of every evaluation. Only speed depends on it; results never do.
   std::size_t block_nodes = detail::density_mst_training_block_nodes;
 };
 

@@ -162,8 +162,8 @@ void build_density_tree_fast(DensityTree& tree, const View& view, const Density&
     }
   }
   // Below n²·d = 2²⁴ (n = 1024, d = 16; a 300-point, 14-dim scene is 1.3·10⁶) a tree takes about a millisecond
-  // or less on one core, while waking a second thread costs a scheduler time slice (measured 13-15 ms) on a
-  // loaded machine: stay on the calling thread. The result does not depend on the thread count.
+  // or less on one core, less than a second thread gains on a loaded machine even with the thread pool (see
+  // docs/performance.md, "Threads"): stay on the calling thread. The result does not depend on the thread count.
   if (static_cast<double>(n) * static_cast<double>(n) * static_cast<double>(view.dimension()) < 0x1p24) threads = 1;
   const auto densities = [&](const std::vector<double>& sum) {
     set_densities(tree, sum, policy);

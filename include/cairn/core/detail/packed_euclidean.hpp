@@ -104,8 +104,8 @@ class PackedEuclidean {
   /// The parent pass's update — update_nearest for each of the `rows` rows against the panel — without a trip
   /// through memory: best / best_index hold the rows' 16 lane-wise bests, row r at [r·16]. With Partial, row r
   /// takes only its first valid[r] columns (0 … 16). The rule is update_nearest's, written out again on purpose:
-  /// one helper shared by both measured 1–2 % slower end to end on the scene (scripts/ab/run.sh, 10–25 of 200
-  /// paired trials faster); keep the two in step.
+  /// one helper shared by both was measurably slower end to end on the scene (docs/density_tree.md); keep the two
+  /// in step.
   static constexpr bool fused_nearest = V::width > 1;
   template <bool Partial, class Index>
   void nearest(std::size_t row0, std::size_t panel, const Index* candidate, T* best, Index* best_index,
@@ -232,8 +232,8 @@ class PackedEuclidean {
       }
     }
     // Panels p … p + Panels − 1 at once, for enough independent sums (the lane state does not depend on the order
-    // in which the candidates arrive). Measured at n = 4096, d = 128, float: 1 panel (4 sums, FMA-latency bound)
-    // +32 % against the previous kernel, 2 panels +12 %, 3 panels +5 %.
+    // in which the candidates arrive): one panel at a time is bound by the FMA latency (docs/density_tree.md has the
+    // panel-count measurements).
     auto step = [&]<bool Edge, std::size_t Panels>(std::size_t p) CAIRN_KERNEL_LAMBDA {
       vector_type candidate[Panels * vectors];
 #pragma GCC unroll 16

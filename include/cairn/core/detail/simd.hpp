@@ -22,12 +22,11 @@
 /// In each namespace <isa>::simd: Vec<T> with `type` (the register), `width` (lanes), and the static operations
 /// below; `register_count` (vector registers), `fused` (whether mul_add rounds once).
 /// `mul_add(a, b, c)` is a·b + c, fused (one rounding) in the copies with FMA, two roundings otherwise.
-/// Measured on Zen 5: the unfused form halves the distance kernel's speed (subtraction and addition then
-/// compete for the two FP-add pipes), so the kernels fuse where they can; docs/density_tree.md says what that
-/// means for agreement between copies and with the generic path.
-/// With width > 1 also: `mask`, less / equal (ordered), any, select(m, a, b) = m ? a : b per lane, both (and),
-/// lanes_below(k) (lanes 0 … k−1 set, 0 < k < width), and
-/// load_bits / store_bits, which move the bit patterns of unsigned integers of T's size through T registers.
+/// The unfused form is much slower in the distance kernel (subtraction and addition then compete for the FP-add
+/// pipes; docs/density_tree.md has the measurement), so the kernels fuse where they can; docs/density_tree.md says what
+/// that means for agreement between copies and with the generic path. With width > 1 also: `mask`, less / equal
+/// (ordered), any, select(m, a, b) = m ? a : b per lane, both (and), lanes_below(k) (lanes 0 … k−1 set, 0 < k < width),
+/// and load_bits / store_bits, which move the bit patterns of unsigned integers of T's size through T registers.
 /// AVX-512 only, for the register kernels (float; they need 32 registers): Vec<float>::min (of two non-NaN
 /// values), min_bits (unsigned minimum of the bit patterns), reduce_min (least lane), reduce_min_bits(m, a) (least
 /// bit pattern among the lanes in m, all ones when m is empty), widen (to two registers of doubles), load_first
