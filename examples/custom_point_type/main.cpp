@@ -50,7 +50,7 @@ int main() {
   const double gap = cairn::Euclidean{}(scan[0], scan[1]);
   std::printf("range-bearing: distance between the first two returns %.4f m\n", gap);
 
-  // Descriptor distance times an angle penalty (the enhanced-vocabulary distance of seed 003).
+  // Descriptor distance times an angle penalty (the enhanced-vocabulary distance of Rituerto et al. 2016).
   auto keypoint_distance = [](const Keypoint& a, const Keypoint& b) {
     double s = 0;
     for (std::size_t k = 0; k < a.descriptor.size(); ++k) {
