@@ -250,14 +250,18 @@ void summarize(DensityMstClustering& clustering, const S& points) {
 }
 
 /// Builds the density tree with the policy `kind` names (InverseSum or SumInverse). See DensityTree.
-template <PointSet S, class Metric = Euclidean>
-requires MetricFor<Metric, point_set_point_t<S>>
+/// Points or a metric that do not fit fail with one static_assert naming the missing requirement.
+template <class S, class Metric = Euclidean>
 [[nodiscard]] DensityTree make_density_tree(const S& points, DensityKind kind, Metric metric = {},
                                             DensityTreeOptions options = {}) {
-  if (kind != DensityKind::inverse_sum && kind != DensityKind::sum_inverse) {
-    throw_invalid_input("cairn::make_density_tree", "kind", static_cast<int>(kind), "is not a DensityKind");
+  if constexpr (detail::check_point_set<S, Metric>()) {
+    if (kind != DensityKind::inverse_sum && kind != DensityKind::sum_inverse) {
+      throw_invalid_input("cairn::make_density_tree", "kind", static_cast<int>(kind), "is not a DensityKind");
+    }
+    return visit_density(kind, [&](auto density) { return DensityTree(points, metric, density, options); });
+  } else {
+    return DensityTree{};
   }
-  return visit_density(kind, [&](auto density) { return DensityTree(points, metric, density, options); });
 }
 
 }  // namespace cairn
