@@ -199,20 +199,24 @@ consteval bool offsets_contiguous(const std::size_t (&offsets)[N], std::size_t s
 }
 }  // namespace cairn::detail
 
+// The traits members shared by CAIRN_REGISTER_POINT and CAIRN_REGISTER_PACKED_POINT: coordinates read member by
+// member through member pointers.
+#define CAIRN_DETAIL_MEMBER_COORDINATES(Type, Scalar, ...)                                                            \
+  using scalar = Scalar;                                                                                              \
+  static constexpr Scalar Type::*members[] = {CAIRN_DETAIL_FOR_EACH(CAIRN_DETAIL_MEMBER_POINTER, Type, __VA_ARGS__)}; \
+  static constexpr std::size_t dimension = sizeof(members) / sizeof(members[0]);                                      \
+  static constexpr Scalar get(const Type& p, std::size_t k) { return p.*members[k]; }
+
 /// Registers a struct whose coordinates are named scalar members (1 to 8 of them), in order:
 ///   struct Landmark { float x, y, z; int id; };
 ///   CAIRN_REGISTER_POINT(Landmark, float, x, y, z)
 /// Use at global namespace scope. The coordinates are read member by member, so algorithms take their generic
 /// path on such points; when the struct is nothing but its coordinates, CAIRN_REGISTER_PACKED_POINT gives the
 /// same point with strided storage (the fast kernels).
-#define CAIRN_REGISTER_POINT(Type, Scalar, ...)                                         \
-  template <>                                                                           \
-  struct cairn::point_traits<Type> {                                                    \
-    using scalar = Scalar;                                                              \
-    static constexpr Scalar Type::*members[] = {                                        \
-        CAIRN_DETAIL_FOR_EACH(CAIRN_DETAIL_MEMBER_POINTER, Type, __VA_ARGS__)};         \
-    static constexpr std::size_t dimension = sizeof(members) / sizeof(members[0]);      \
-    static constexpr Scalar get(const Type& p, std::size_t k) { return p.*members[k]; } \
+#define CAIRN_REGISTER_POINT(Type, Scalar, ...)                \
+  template <>                                                  \
+  struct cairn::point_traits<Type> {                           \
+    CAIRN_DETAIL_MEMBER_COORDINATES(Type, Scalar, __VA_ARGS__) \
   };
 
 /// Registers a struct whose coordinates are one array member (C array or std::array):
@@ -246,10 +250,7 @@ consteval bool offsets_contiguous(const std::size_t (&offsets)[N], std::size_t s
 #define CAIRN_REGISTER_PACKED_POINT(Type, Scalar, ...)                                                               \
   template <>                                                                                                        \
   struct cairn::point_traits<Type> {                                                                                 \
-    using scalar = Scalar;                                                                                           \
-    static constexpr Scalar Type::*members[] = {                                                                     \
-        CAIRN_DETAIL_FOR_EACH(CAIRN_DETAIL_MEMBER_POINTER, Type, __VA_ARGS__)};                                      \
-    static constexpr std::size_t dimension = sizeof(members) / sizeof(members[0]);                                   \
+    CAIRN_DETAIL_MEMBER_COORDINATES(Type, Scalar, __VA_ARGS__)                                                       \
     static constexpr bool packed = true;                                                                             \
     static_assert(std::is_standard_layout_v<Type>,                                                                   \
                   "CAIRN_REGISTER_PACKED_POINT: the type must be standard-layout (no virtual functions or virtual "  \
@@ -262,6 +263,5 @@ consteval bool offsets_contiguous(const std::size_t (&offsets)[N], std::size_t s
                   "CAIRN_REGISTER_PACKED_POINT: the type must hold nothing but the listed coordinates "              \
                   "(sizeof(Type) == number of members * sizeof(Scalar)); for a type with other members use "         \
                   "CAIRN_REGISTER_POINT");                                                                           \
-    static constexpr Scalar get(const Type& p, std::size_t k) { return p.*members[k]; }                              \
     static constexpr const Scalar* data(const Type& p) { return &(p.*members[0]); }                                  \
   };

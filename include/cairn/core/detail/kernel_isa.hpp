@@ -65,31 +65,26 @@
 
 // CAIRN_DETAIL_KERNEL_DISPATCH(isa, call): `return <isa>::call;` for the copy `isa` names (the scalar one for a
 // copy this build does not have), e.g. CAIRN_DETAIL_KERNEL_DISPATCH(isa, kernel<T>(x, y)) in cairn::detail.
+#define CAIRN_DETAIL_KERNEL_CASE(isa, ...) \
+  case ::cairn::detail::kernel_isa::isa:   \
+    return ::cairn::detail::isa::__VA_ARGS__;
 #if defined(CAIRN_DETAIL_KERNEL_AVX512)
-#define CAIRN_DETAIL_KERNEL_CASE_AVX512(...) \
-  case ::cairn::detail::kernel_isa::avx512:  \
-    return ::cairn::detail::avx512::__VA_ARGS__;
+#define CAIRN_DETAIL_KERNEL_CASE_AVX512(...) CAIRN_DETAIL_KERNEL_CASE(avx512, __VA_ARGS__)
 #else
 #define CAIRN_DETAIL_KERNEL_CASE_AVX512(...)
 #endif
 #if defined(CAIRN_DETAIL_KERNEL_AVX2)
-#define CAIRN_DETAIL_KERNEL_CASE_AVX2(...) \
-  case ::cairn::detail::kernel_isa::avx2:  \
-    return ::cairn::detail::avx2::__VA_ARGS__;
+#define CAIRN_DETAIL_KERNEL_CASE_AVX2(...) CAIRN_DETAIL_KERNEL_CASE(avx2, __VA_ARGS__)
 #else
 #define CAIRN_DETAIL_KERNEL_CASE_AVX2(...)
 #endif
 #if defined(CAIRN_DETAIL_KERNEL_SSE2)
-#define CAIRN_DETAIL_KERNEL_CASE_SSE2(...) \
-  case ::cairn::detail::kernel_isa::sse2:  \
-    return ::cairn::detail::sse2::__VA_ARGS__;
+#define CAIRN_DETAIL_KERNEL_CASE_SSE2(...) CAIRN_DETAIL_KERNEL_CASE(sse2, __VA_ARGS__)
 #else
 #define CAIRN_DETAIL_KERNEL_CASE_SSE2(...)
 #endif
 #if defined(CAIRN_DETAIL_KERNEL_NEON)
-#define CAIRN_DETAIL_KERNEL_CASE_NEON(...) \
-  case ::cairn::detail::kernel_isa::neon:  \
-    return ::cairn::detail::neon::__VA_ARGS__;
+#define CAIRN_DETAIL_KERNEL_CASE_NEON(...) CAIRN_DETAIL_KERNEL_CASE(neon, __VA_ARGS__)
 #else
 #define CAIRN_DETAIL_KERNEL_CASE_NEON(...)
 #endif
