@@ -6,6 +6,8 @@
 #include "cairn/datasets.hpp"
 #include "cairn/measure.hpp"
 #include "cairn/reduce.hpp"
+#include "cairn/reinforce.hpp"
 #include "cairn/roc.hpp"
 #include "cairn/sdm.hpp"
 #include "cairn/surprise.hpp"
+#include "cairn/vocab.hpp"

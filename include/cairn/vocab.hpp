@@ -1,0 +1,3 @@
+// cairn vocab: the enhanced visual vocabulary of Rituerto et al. (2016) — tracked key-point sets, the
+// altitude-aware set distance, classes of sets, per-class words, assignment of new features to words.
+#pragma once
