@@ -79,7 +79,7 @@ void plot_dendrogram(const std::string& path, const cairn::Dendrogram& d, std::o
                            .grid = false});
   plot.segments(x0, y0, x1, y1, {.label = "merge", .color = "#0072B2", .width = n > 2000 ? 0.3 : 1.0});
   if (cut) plot.horizontal_line(*cut, {.label = "cut", .color = "#cc4444", .width = 1.0, .dashed = true});
-  plot.write(path);
+  cairn::cli::write_plot(plot, path);
 }
 
 void run_agglomerative(const AgglomerativeCliOptions& o) {
@@ -89,6 +89,9 @@ void run_agglomerative(const AgglomerativeCliOptions& o) {
   }
   const auto linkage = cairn::parse_linkage(o.linkage);
   const auto table = cairn::cli::load_table(o.input);
+  cairn::cli::refuse_input_as_output(o.output, "--output");
+  cairn::cli::refuse_input_as_output(o.dendrogram, "--dendrogram");
+  cairn::cli::refuse_input_as_output(o.plot, "--plot");
   std::vector<std::size_t> excluded;
   for (const auto& name : o.exclude) excluded.push_back(table.column(name));
   const Matrix x = excluded.empty() ? table.matrix() : table.columns_except(excluded);
@@ -103,12 +106,12 @@ void run_agglomerative(const AgglomerativeCliOptions& o) {
   std::size_t k = 0;
   for (const auto l : labels) k = std::max(k, l + 1);
   if (!o.dendrogram.empty()) {
-    auto file = cairn::cli::open_output(o.dendrogram);
+    auto file = cairn::cli::open_output(o.dendrogram, "--dendrogram");
     cairn::io::CsvWriter w(file);
     w.header({"a", "b", "height", "size"});
     for (const auto& m : d.merges) w.row(m.a, m.b, m.height, m.size);
     w.flush();
-    if (!file) cairn::throw_invalid_input(command, "--dendrogram", "\"" + o.dendrogram + "\"", "could not be written");
+    file.commit();
   }
   if (!o.output.empty()) {
     auto file = cairn::cli::open_output(o.output);
@@ -116,7 +119,7 @@ void run_agglomerative(const AgglomerativeCliOptions& o) {
     w.header({"index", "label"});
     for (std::size_t i = 0; i < labels.size(); ++i) w.row(i, labels[i]);
     w.flush();
-    if (!file) cairn::throw_invalid_input(command, "--output", "\"" + o.output + "\"", "could not be written");
+    file.commit();
   }
   std::optional<double> cut = o.threshold;
   if (!cut && d.points >= 2 && *o.clusters >= 2) {  // between the last kept and the first undone merge

@@ -24,7 +24,20 @@ namespace cairn::cli {
 /// Reads a CSV file for a subcommand (header detected, NaN/Inf rejected); "-" reads standard input (named
 /// "<stdin>" in messages). Errors are csv_error ("FILE:LINE:COLUMN: problem"), which main turns into one
 /// line on stderr and exit code 2.
+/// Every file a subcommand has read (load_table records its CSV inputs; note_input records others), so that
+/// open_output can refuse to overwrite one of them.
+inline std::vector<std::filesystem::path>& input_paths() {
+  static std::vector<std::filesystem::path> paths;
+  return paths;
+}
+
+/// Records `path` as an input of this run (see input_paths); "-" (standard input) is not recorded.
+inline void note_input(const std::string& path) {
+  if (path != "-") input_paths().emplace_back(path);
+}
+
 inline io::CsvTable load_table(const std::string& path, const io::CsvOptions& options = {}) {
+  note_input(path);
   if (path == "-") {
     const std::string text{std::istreambuf_iterator<char>(std::cin), std::istreambuf_iterator<char>()};
     return io::parse_csv(text, "<stdin>", options);
@@ -51,14 +64,42 @@ inline nlohmann::json json_array(std::span<const double> values) {
   return out;
 }
 
-/// Prints `value` to stdout, pretty with a 2-space indent, then a newline.
-inline void print_json(const nlohmann::json& value) { std::cout << value.dump(2) << '\n'; }
+/// Prints `value` to stdout, pretty with a 2-space indent, then a newline, and flushes; throws io::output_error
+/// when standard output cannot be written (a full disk behind a redirection).
+inline void print_json(const nlohmann::json& value) {
+  std::cout << value.dump(2) << '\n';
+  std::cout.flush();
+  if (!std::cout) throw io::output_error("cairn: standard output could not be written");
+}
 
-/// Opens `path` for writing (binary, truncating); throws cairn::invalid_input when it cannot be opened.
-inline std::ofstream open_output(const std::string& path) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out) throw_invalid_input("cairn", "output file", "\"" + path + "\"", "cannot be opened for writing");
-  return out;
+/// An output file for `path` ("-" is standard output) that replaces the file only on commit(): write, then call
+/// `file.commit()`; without it (an error on the way) the previous file stays as it was. `what` names the option in
+/// messages ("--output", "--plot"). Throws cairn::invalid_input when the path is one of this run's inputs, names
+/// a directory or a missing folder, or cannot be created; commit() throws io::output_error when writing failed.
+/// Throws cairn::invalid_input naming `what` when `path` is one of this run's inputs (input_paths); call it for
+/// every output right after reading the inputs, so that nothing is written before the refusal. Empty or "-": no-op.
+inline void refuse_input_as_output(const std::string& path, const std::string& what) {
+  if (path.empty() || path == "-") return;
+  std::error_code ec;
+  for (const auto& input : input_paths()) {
+    if (std::filesystem::equivalent(input, path, ec)) {
+      throw_invalid_input("cairn", what, "\"" + path + "\"",
+                          "is also an input of this command; refusing to overwrite it");
+    }
+  }
+}
+
+inline io::OutputFile open_output(const std::string& path, const std::string& what = "--output") {
+  refuse_input_as_output(path, what);
+  return io::OutputFile(path, "cairn", what);
+}
+
+/// Writes `plot` to `path` like open_output does (never over an input, replaced only when complete).
+inline void write_plot(const io::SvgPlot& plot, const std::string& path, const std::string& what = "--plot") {
+  auto out = open_output(path, what);
+  const std::string text = plot.str();
+  out.write(text.data(), static_cast<std::streamsize>(text.size()));
+  out.commit();
 }
 
 /// Parses an option value as a double: a decimal number, or "inf" / "+inf" / "-inf" / "infinity" (any case).

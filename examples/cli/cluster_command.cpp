@@ -79,18 +79,11 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 /// Writes CSV to `path`, or to stdout when `path` is empty.
 template <class Write>
 void write_csv_to(const std::string& path, Write&& write) {
-  if (path.empty()) {
-    cairn::io::CsvWriter writer(std::cout);
-    write(writer);
-    writer.flush();
-    std::cout.flush();
-  } else {
-    auto file = cairn::cli::open_output(path);
-    cairn::io::CsvWriter writer(file);
-    write(writer);
-    writer.flush();
-    if (!file) cairn::throw_invalid_input("cairn", "output file", "\"" + path + "\"", "could not be written");
-  }
+  auto file = cairn::cli::open_output(path.empty() ? std::string("-") : path);
+  cairn::io::CsvWriter writer(file);
+  write(writer);
+  writer.flush();
+  file.commit();
 }
 
 /// The first two coordinates coloured by label, with the tree's edges: kept edges dark, cut edges dashed.
@@ -124,7 +117,7 @@ void plot_clustering(const std::string& path, const Matrix& x, const cairn::Dens
     plot.segments(cx0, cy0, cx1, cy1, {.label = "cut edge", .color = "#cc4444", .width = 0.8, .dashed = true});
   }
   plot.scatter_groups(px, py, clustering.labels, "cluster ");
-  plot.write(path);
+  cairn::cli::write_plot(plot, path);
 }
 
 struct TreeOptions {
@@ -140,6 +133,7 @@ void run_tree(const TreeOptions& o) {
   const auto kind = cairn::parse_density_kind(o.density, "cairn tree");
   const auto precision = parse_precision(o.precision, "cairn tree");
   const auto table = cairn::cli::load_table(o.input);
+  cairn::cli::refuse_input_as_output(o.output, "--output");
   const Matrix x = feature_matrix(table, o.exclude);
   const auto tree = build_tree(x, kind, precision, o.threads, "cairn tree");
   write_csv_to(o.output, [&](cairn::io::CsvWriter& w) {
@@ -188,6 +182,8 @@ void run_cluster(const ClusterOptions& o) {
   const auto p = cluster_parameters(o);
   const auto precision = parse_precision(o.precision, "cairn cluster");
   const auto table = cairn::cli::load_table(o.input);
+  cairn::cli::refuse_input_as_output(o.output, "--output");
+  cairn::cli::refuse_input_as_output(o.plot, "--plot");
   const Matrix x = feature_matrix(table, o.exclude);
   const auto start = std::chrono::steady_clock::now();
   const auto tree = build_tree(x, p.density, precision, o.threads, "cairn cluster");

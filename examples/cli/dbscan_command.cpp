@@ -72,7 +72,7 @@ void plot_dbscan(const std::string& path, const Matrix& x, const cairn::DbscanRe
                            .height = 540});
   if (!nx.empty()) plot.scatter(nx, ny, {.label = "noise", .color = "#aaaaaa", .radius = 1.5});
   if (!cx.empty()) plot.scatter_groups(cx, cy, group, "cluster ");
-  plot.write(path);
+  cairn::cli::write_plot(plot, path);
 }
 
 nlohmann::json summary_json(const DbscanCliOptions& o, const Matrix& x, const cairn::DbscanResult& r, double seconds) {
@@ -90,6 +90,8 @@ nlohmann::json summary_json(const DbscanCliOptions& o, const Matrix& x, const ca
 
 void run_dbscan(const DbscanCliOptions& o) {
   const auto table = cairn::cli::load_table(o.input);
+  cairn::cli::refuse_input_as_output(o.output, "--output");
+  cairn::cli::refuse_input_as_output(o.plot, "--plot");
   const Matrix x = points_of(table, o.exclude);
   const auto start = std::chrono::steady_clock::now();
   const auto r = cairn::dbscan(x, {o.epsilon, o.min_points, {o.threads}});
@@ -97,7 +99,7 @@ void run_dbscan(const DbscanCliOptions& o) {
   if (!o.output.empty()) {
     auto file = cairn::cli::open_output(o.output);
     write_labels(file, r.labels);
-    if (!file) cairn::throw_invalid_input("cairn dbscan", "--output", "\"" + o.output + "\"", "could not be written");
+    file.commit();
   }
   if (!o.plot.empty()) {
     plot_dbscan(o.plot, x, r,

@@ -13,6 +13,7 @@
 
 #include <cairn/cluster/density_mst.hpp>
 #include <cairn/core/error.hpp>
+#include <cairn/io/output_file.hpp>
 
 namespace cairn::cli {
 
@@ -98,10 +99,9 @@ inline DensityMstParameters read_density_mst_parameters(const std::string& path,
 
 /// Writes the parameters as pretty JSON (2-space indent) with a final newline.
 inline void write_density_mst_parameters(const std::string& path, const DensityMstParameters& p) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out) throw_invalid_input("cairn", "output file", "\"" + path + "\"", "cannot be opened for writing");
+  io::OutputFile out(path, "cairn", "--output");
   out << density_mst_parameters_to_json(p).dump(2) << '\n';
-  if (!out) throw_invalid_input("cairn", "output file", "\"" + path + "\"", "could not be written");
+  out.commit();
 }
 
 }  // namespace cairn::cli

@@ -71,7 +71,7 @@ void plot_kmeans(const std::string& path, const Matrix& x, const cairn::KMeansRe
     plot.marker(r.centres(c, 0), r.centres.cols() > 1 ? r.centres(c, 1) : 0.0, c == 0 ? "centres" : "",
                 {.color = "black", .radius = 5.0});
   }
-  plot.write(path);
+  cairn::cli::write_plot(plot, path);
 }
 
 /// Column names left after --exclude, for the plot's axes.
@@ -99,6 +99,8 @@ struct KMeansCliOptions {
 
 void run_kmeans(const KMeansCliOptions& o) {
   const auto table = cairn::cli::load_table(o.input);
+  cairn::cli::refuse_input_as_output(o.output, "--output");
+  cairn::cli::refuse_input_as_output(o.plot, "--plot");
   const Matrix x = points_of(table, o.exclude);
   const cairn::KMeansOptions options{.max_iterations = o.max_iterations,
                                      .tolerance = o.tolerance,
@@ -122,18 +124,13 @@ void run_kmeans(const KMeansCliOptions& o) {
     }
     r = cairn::kmeans(x, centres, options);
   }
-  if (o.output.empty()) {
-    cairn::io::CsvWriter writer(std::cout);
-    writer.header({"index", "label"});
-    for (std::size_t i = 0; i < r.labels.size(); ++i) writer.row(i, r.labels[i]);
-    writer.flush();
-    std::cout.flush();
-  } else {
-    auto file = cairn::cli::open_output(o.output);
+  {
+    auto file = cairn::cli::open_output(o.output.empty() ? std::string("-") : o.output);
     cairn::io::CsvWriter writer(file);
     writer.header({"index", "label"});
     for (std::size_t i = 0; i < r.labels.size(); ++i) writer.row(i, r.labels[i]);
     writer.flush();
+    file.commit();
   }
   if (!o.plot.empty()) {
     const auto names = kept_names(table, o.exclude);

@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <string_view>
 
+#include <cairn/io/output_file.hpp>
 #include <cairn/version.hpp>
 
 #include "registry.hpp"
@@ -34,6 +35,12 @@ int main(int argc, char** argv) {
     if (message.starts_with("cairn: ")) message.remove_prefix(7);
     std::cerr << "cairn: " << message << "\n";
     return 2;
+  } catch (const cairn::io::output_error& e) {
+    // An output that could not be written (disk full, I/O error): the previous file at that path is intact.
+    std::string_view message = e.what();
+    if (message.starts_with("cairn: ")) message.remove_prefix(7);
+    std::cerr << "cairn: " << message << "\n";
+    return 1;
   } catch (const std::exception& e) {
     std::cerr << "cairn: internal error: " << e.what() << "\n";
     return 1;

@@ -82,20 +82,22 @@ void write_rows(const std::string& path, const Eigen::MatrixXd& y, const std::st
   }
   auto out = cairn::cli::open_output(path);
   cairn::io::write_csv(out, names, y);
-  if (!out) cairn::throw_invalid_input(command, "--output", "\"" + path + "\"", "could not be written");
+  out.commit();
 }
 
 void write_model(const std::string& path, const json& model) {
   if (path.empty()) return;
-  auto out = cairn::cli::open_output(path);
+  auto out = cairn::cli::open_output(path, "--model");
   out << model.dump(2) << '\n';
-  if (!out) cairn::throw_invalid_input(command, "--model", "\"" + path + "\"", "could not be written");
+  out.commit();
 }
 
 void run_reduce(const ReduceCliOptions& o) {
   if (o.method != "pca" && o.method != "ica")
     cairn::throw_invalid_input(command, "--method", "\"" + o.method + "\"", "must be pca or ica");
   const auto table = cairn::cli::load_table(o.input);
+  cairn::cli::refuse_input_as_output(o.output, "--output");
+  cairn::cli::refuse_input_as_output(o.model, "--model");
   std::vector<std::size_t> excluded;
   for (const auto& name : o.exclude) excluded.push_back(table.column(name));
   const Matrix x = excluded.empty() ? Matrix(table.matrix()) : table.columns_except(excluded);
@@ -216,6 +218,7 @@ const cairn::cli::RegisterDemo demo{
       const std::string path = cairn::cli::output_path(ctx.output_dir, "reduce_scene_1_ica.csv");
       auto out = cairn::cli::open_output(path);
       cairn::io::write_csv(out, {"ic1", "ic2", "ic3", "ic4"}, s);
+      out.commit();
       ctx.out << "sources: " << path
               << " (cairn reduce --input scene_1.csv --exclude x,y --method ica --components 4)\n";
     }};

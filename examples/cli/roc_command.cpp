@@ -175,7 +175,7 @@ void write_plot(const std::string& path, const std::vector<PlotCurve>& curves, c
     label += " (min FP + " + short_number(delta) + " FN)";
     plot.marker(chosen->fall_out, chosen->recall, label);
   }
-  plot.write(path);
+  cairn::cli::write_plot(plot, path);
 }
 
 /// ROC.csv: one row per vertex, columns threshold,fall_out,recall,precision.
@@ -188,7 +188,7 @@ void write_curve_csv(const std::string& path, const cairn::RocCurve& curve) {
   auto out = cairn::cli::open_output(path);
   cairn::io::write_csv_columns(out, {"threshold", "fall_out", "recall", "precision"},
                                {curve.thresholds, curve.fall_out, curve.recall, precision});
-  if (!out) cairn::throw_invalid_input("cairn roc", "--output", "\"" + path + "\"", "could not be written");
+  out.commit();
 }
 
 json ci_json(double lower, double upper, double level) {
@@ -201,6 +201,8 @@ void run_roc(const RocCliOptions& o) {
   require_option(o.score, command, "--score");
   require_option(o.label, command, "--label");
   const auto table = cairn::cli::load_table(o.input);
+  cairn::cli::refuse_input_as_output(o.output, "--output");
+  cairn::cli::refuse_input_as_output(o.plot, "--plot");
   const auto scores = cairn::cli::column_by_name(table, o.score);
   const auto labels = cairn::cli::column_by_name(table, o.label);
   const std::optional<std::vector<double>> weights =
@@ -295,6 +297,7 @@ void run_compare(const CompareCliOptions& o) {
   require_option(o.score2, command, "--score2");
   require_option(o.label, command, "--label");
   const auto table = cairn::cli::load_table(o.input);
+  cairn::cli::refuse_input_as_output(o.plot, "--plot");
   const auto scores1 = cairn::cli::column_by_name(table, o.score);
   const auto scores2 = cairn::cli::column_by_name(table, o.score2);
   const auto labels = cairn::cli::column_by_name(table, o.label);

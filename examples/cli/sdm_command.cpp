@@ -108,6 +108,7 @@ void write_rows(const std::string& path, const std::vector<std::vector<double>>&
     for (std::size_t c = 0; c < row.size(); ++c) out << (c ? "," : "") << row[c];
     out << '\n';
   }
+  out.commit();
 }
 
 /// Prints "stored i/T rows" to stderr about once a second during long stores.
@@ -250,6 +251,7 @@ void run_store(const StoreOptions& o) {
     const auto memory = rebuild(f);  // validates every row and parameter before anything is written
     auto out = cairn::cli::open_output(o.output);
     out << j.dump() << '\n';
+    out.commit();
     cairn::cli::print_json({{"rows", table.rows},
                             {"values", table.cols},
                             {"locations", o.locations},

@@ -73,7 +73,7 @@ void write_series_csv(const std::string& path, const cairn::LandmarkSeries& seri
   auto out = cairn::cli::open_output(path);
   cairn::io::write_csv_columns(out, {"index", "surprise", "expected", "smoothed", "landmark"},
                                {index, surprise, expected, smoothed, landmark});
-  if (!out) cairn::throw_invalid_input("cairn surprise", "--output", "\"" + path + "\"", "could not be written");
+  out.commit();
 }
 
 /// The plot of Ranganathan & Dellaert's Figs. 5b and 7b: actual and expected surprise on a log axis, landmarks marked
@@ -115,7 +115,7 @@ void write_series_plot(const std::string& path, const cairn::LandmarkSeries& ser
     if (std::isfinite(v) && v > 0) lx.push_back(static_cast<double>(l)), ly.push_back(v);
   }
   if (!lx.empty()) plot.scatter(lx, ly, {.label = "landmark", .color = "#000000", .radius = 4});
-  plot.write(path);
+  cairn::cli::write_plot(plot, path);
 }
 
 void run_surprise(const SurpriseCliOptions& o) {
@@ -166,7 +166,7 @@ void write_route_triples(const std::string& path, const cairn::HistogramRoute& r
     }
   }
   writer.flush();
-  if (!out) cairn::throw_invalid_input("cairn surprise route", "--output", "\"" + path + "\"", "could not be written");
+  out.commit();
 }
 
 /// The per-step truth: step,segment,gateway,boundary.
@@ -178,9 +178,9 @@ void write_route_truth(const std::string& path, const cairn::HistogramRoute& rou
     gateway.push_back(route.in_gateway[t] ? 1.0 : 0.0);
   }
   for (const std::size_t b : route.boundaries) boundary[b] = 1.0;
-  auto out = cairn::cli::open_output(path);
+  auto out = cairn::cli::open_output(path, "--truth");
   cairn::io::write_csv_columns(out, {"step", "segment", "gateway", "boundary"}, {step, segment, gateway, boundary});
-  if (!out) cairn::throw_invalid_input("cairn surprise route", "--truth", "\"" + path + "\"", "could not be written");
+  out.commit();
 }
 
 cairn::HistogramRouteOptions demo_route_options() {

@@ -185,6 +185,8 @@ void run_train(const TrainCommandOptions& o) {
   const SceneFile training_file = read_scene_file(o.input, o);
   std::optional<SceneFile> validation_file;
   const auto training_counts = read_counts(o.counts, training_file);
+  cairn::cli::refuse_input_as_output(o.output, "--output");
+  cairn::cli::refuse_input_as_output(o.scene_output, "--scene-output");
   const auto training = prepare(training_file, training_counts, kind, o.threads);
   std::optional<cairn::DensityMstTrainingScenes> validation;
   std::size_t validation_scenes = 0;
@@ -220,7 +222,7 @@ void run_train(const TrainCommandOptions& o) {
   const double train_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - train_start).count();
   if (!o.output.empty()) cairn::cli::write_density_mst_parameters(o.output, result.parameters);
   if (!o.scene_output.empty()) {
-    auto file = cairn::cli::open_output(o.scene_output);
+    auto file = cairn::cli::open_output(o.scene_output, "--scene-output");
     cairn::io::CsvWriter w(file);
     w.header({"set", "scene", "expected", "found"});
     for (std::size_t s = 0; s < training_file.ids.size(); ++s) {
@@ -233,7 +235,7 @@ void run_train(const TrainCommandOptions& o) {
       }
     }
     w.flush();
-    if (!file) cairn::throw_invalid_input("cairn train", "--scene-output", o.scene_output, "could not be written");
+    file.commit();
   }
 
   nlohmann::json summary{{"input", o.input},

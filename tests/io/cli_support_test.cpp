@@ -37,8 +37,15 @@ TEST_CASE("cli support: output files and tables", "[io][cli]") {
   {
     auto out = cairn::cli::open_output(path);
     out << "a,b\n1,2\n3,4\n";
+    CHECK_FALSE(std::filesystem::exists(path));  // visible only once complete
+    out.commit();
   }
   const auto table = cairn::cli::load_table(path);
+  // The file is now an input of this run: writing over it is refused, and it stays as it was.
+  CHECK_THROWS_WITH(cairn::cli::open_output(path, "--plot"),
+                    Catch::Contains("--plot") && Catch::Contains("is also an input of this command"));
+  CHECK(cairn::cli::load_table(path).rows == 2);
+  cairn::cli::input_paths().clear();
   CHECK(cairn::cli::column_by_name(table, "b") == std::vector<double>{2, 4});
   CHECK(cairn::cli::column_by_name(table, "0") == std::vector<double>{1, 3});
   CHECK_THROWS_AS(cairn::cli::column_by_name(table, "c"), cairn::invalid_input);

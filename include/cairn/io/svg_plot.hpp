@@ -21,6 +21,7 @@
 
 #include "cairn/core/error.hpp"
 #include "cairn/io/detail/errors.hpp"
+#include "cairn/io/output_file.hpp"
 
 namespace cairn::io {
 
@@ -269,16 +270,13 @@ class SvgPlot {
   /// The SVG document.
   [[nodiscard]] std::string str() const;
 
-  /// Writes str() to `file`. Throws cairn::invalid_input when the file cannot be written.
+  /// Writes str() to `file`, replacing a previous file only when complete (io::OutputFile). Throws
+  /// cairn::invalid_input when the file cannot be created, io::output_error when it cannot be written.
   void write(const std::filesystem::path& file) const {
-    std::ofstream out(file, std::ios::binary);
-    if (!out) {
-      detail::throw_invalid("cairn::io::SvgPlot::write", "file", "\"" + file.string() + "\"",
-                            "cannot open for writing");
-    }
+    OutputFile out(file, "cairn::io::SvgPlot::write", "file");
     const std::string text = str();
     out.write(text.data(), static_cast<std::streamsize>(text.size()));
-    if (!out) detail::throw_invalid("cairn::io::SvgPlot::write", "file", "\"" + file.string() + "\"", "write failed");
+    out.commit();
   }
 
  private:
