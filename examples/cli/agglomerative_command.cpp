@@ -89,9 +89,9 @@ void run_agglomerative(const AgglomerativeCliOptions& o) {
   }
   const auto linkage = cairn::parse_linkage(o.linkage);
   const auto table = cairn::cli::load_table(o.input);
-  cairn::cli::refuse_input_as_output(o.output, "--output");
-  cairn::cli::refuse_input_as_output(o.dendrogram, "--dendrogram");
-  cairn::cli::refuse_input_as_output(o.plot, "--plot");
+  cairn::cli::check_output_path(o.output, "--output");
+  cairn::cli::check_output_path(o.dendrogram, "--dendrogram");
+  cairn::cli::check_output_path(o.plot, "--plot");
   std::vector<std::size_t> excluded;
   for (const auto& name : o.exclude) excluded.push_back(table.column(name));
   const Matrix x = excluded.empty() ? table.matrix() : table.columns_except(excluded);

@@ -72,13 +72,10 @@ inline void print_json(const nlohmann::json& value) {
   if (!std::cout) throw io::output_error("cairn: standard output could not be written");
 }
 
-/// An output file for `path` ("-" is standard output) that replaces the file only on commit(): write, then call
-/// `file.commit()`; without it (an error on the way) the previous file stays as it was. `what` names the option in
-/// messages ("--output", "--plot"). Throws cairn::invalid_input when the path is one of this run's inputs, names
-/// a directory or a missing folder, or cannot be created; commit() throws io::output_error when writing failed.
-/// Throws cairn::invalid_input naming `what` when `path` is one of this run's inputs (input_paths); call it for
-/// every output right after reading the inputs, so that nothing is written before the refusal. Empty or "-": no-op.
-inline void refuse_input_as_output(const std::string& path, const std::string& what) {
+/// Throws cairn::invalid_input naming `what` when `path` cannot be an output of this run: it is one of the inputs
+/// (input_paths), a directory, or in a folder that does not exist. Call it for every output right after reading the
+/// inputs, so that nothing is computed or written before the refusal. Empty or "-": no-op.
+inline void check_output_path(const std::string& path, const std::string& what) {
   if (path.empty() || path == "-") return;
   std::error_code ec;
   for (const auto& input : input_paths()) {
@@ -87,10 +84,19 @@ inline void refuse_input_as_output(const std::string& path, const std::string& w
                           "is also an input of this command; refusing to overwrite it");
     }
   }
+  const std::filesystem::path p(path);
+  if (std::filesystem::is_directory(p, ec)) throw_invalid_input("cairn", what, "\"" + path + "\"", "is a directory");
+  if (!p.parent_path().empty() && !std::filesystem::is_directory(p.parent_path(), ec)) {
+    throw_invalid_input("cairn", what, "\"" + path + "\"", "its folder does not exist");
+  }
 }
 
+/// An output file for `path` ("-" is standard output) that replaces the file only on commit(): write, then call
+/// `file.commit()`; without it (an error on the way) the previous file stays as it was. `what` names the option in
+/// messages ("--output", "--plot"). Throws cairn::invalid_input when check_output_path refuses the path or the file
+/// cannot be created; commit() throws io::output_error when writing failed.
 inline io::OutputFile open_output(const std::string& path, const std::string& what = "--output") {
-  refuse_input_as_output(path, what);
+  check_output_path(path, what);
   return io::OutputFile(path, "cairn", what);
 }
 

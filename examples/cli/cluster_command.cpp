@@ -133,7 +133,7 @@ void run_tree(const TreeOptions& o) {
   const auto kind = cairn::parse_density_kind(o.density, "cairn tree");
   const auto precision = parse_precision(o.precision, "cairn tree");
   const auto table = cairn::cli::load_table(o.input);
-  cairn::cli::refuse_input_as_output(o.output, "--output");
+  cairn::cli::check_output_path(o.output, "--output");
   const Matrix x = feature_matrix(table, o.exclude);
   const auto tree = build_tree(x, kind, precision, o.threads, "cairn tree");
   write_csv_to(o.output, [&](cairn::io::CsvWriter& w) {
@@ -182,8 +182,8 @@ void run_cluster(const ClusterOptions& o) {
   const auto p = cluster_parameters(o);
   const auto precision = parse_precision(o.precision, "cairn cluster");
   const auto table = cairn::cli::load_table(o.input);
-  cairn::cli::refuse_input_as_output(o.output, "--output");
-  cairn::cli::refuse_input_as_output(o.plot, "--plot");
+  cairn::cli::check_output_path(o.output, "--output");
+  cairn::cli::check_output_path(o.plot, "--plot");
   const Matrix x = feature_matrix(table, o.exclude);
   const auto start = std::chrono::steady_clock::now();
   const auto tree = build_tree(x, p.density, precision, o.threads, "cairn cluster");

@@ -90,8 +90,8 @@ nlohmann::json summary_json(const DbscanCliOptions& o, const Matrix& x, const ca
 
 void run_dbscan(const DbscanCliOptions& o) {
   const auto table = cairn::cli::load_table(o.input);
-  cairn::cli::refuse_input_as_output(o.output, "--output");
-  cairn::cli::refuse_input_as_output(o.plot, "--plot");
+  cairn::cli::check_output_path(o.output, "--output");
+  cairn::cli::check_output_path(o.plot, "--plot");
   const Matrix x = points_of(table, o.exclude);
   const auto start = std::chrono::steady_clock::now();
   const auto r = cairn::dbscan(x, {o.epsilon, o.min_points, {o.threads}});

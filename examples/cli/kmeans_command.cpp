@@ -99,8 +99,8 @@ struct KMeansCliOptions {
 
 void run_kmeans(const KMeansCliOptions& o) {
   const auto table = cairn::cli::load_table(o.input);
-  cairn::cli::refuse_input_as_output(o.output, "--output");
-  cairn::cli::refuse_input_as_output(o.plot, "--plot");
+  cairn::cli::check_output_path(o.output, "--output");
+  cairn::cli::check_output_path(o.plot, "--plot");
   const Matrix x = points_of(table, o.exclude);
   const cairn::KMeansOptions options{.max_iterations = o.max_iterations,
                                      .tolerance = o.tolerance,

@@ -96,8 +96,8 @@ void run_reduce(const ReduceCliOptions& o) {
   if (o.method != "pca" && o.method != "ica")
     cairn::throw_invalid_input(command, "--method", "\"" + o.method + "\"", "must be pca or ica");
   const auto table = cairn::cli::load_table(o.input);
-  cairn::cli::refuse_input_as_output(o.output, "--output");
-  cairn::cli::refuse_input_as_output(o.model, "--model");
+  cairn::cli::check_output_path(o.output, "--output");
+  cairn::cli::check_output_path(o.model, "--model");
   std::vector<std::size_t> excluded;
   for (const auto& name : o.exclude) excluded.push_back(table.column(name));
   const Matrix x = excluded.empty() ? Matrix(table.matrix()) : table.columns_except(excluded);

@@ -201,8 +201,8 @@ void run_roc(const RocCliOptions& o) {
   require_option(o.score, command, "--score");
   require_option(o.label, command, "--label");
   const auto table = cairn::cli::load_table(o.input);
-  cairn::cli::refuse_input_as_output(o.output, "--output");
-  cairn::cli::refuse_input_as_output(o.plot, "--plot");
+  cairn::cli::check_output_path(o.output, "--output");
+  cairn::cli::check_output_path(o.plot, "--plot");
   const auto scores = cairn::cli::column_by_name(table, o.score);
   const auto labels = cairn::cli::column_by_name(table, o.label);
   const std::optional<std::vector<double>> weights =
@@ -297,7 +297,7 @@ void run_compare(const CompareCliOptions& o) {
   require_option(o.score2, command, "--score2");
   require_option(o.label, command, "--label");
   const auto table = cairn::cli::load_table(o.input);
-  cairn::cli::refuse_input_as_output(o.plot, "--plot");
+  cairn::cli::check_output_path(o.plot, "--plot");
   const auto scores1 = cairn::cli::column_by_name(table, o.score);
   const auto scores2 = cairn::cli::column_by_name(table, o.score2);
   const auto labels = cairn::cli::column_by_name(table, o.label);

@@ -185,8 +185,8 @@ void run_train(const TrainCommandOptions& o) {
   const SceneFile training_file = read_scene_file(o.input, o);
   std::optional<SceneFile> validation_file;
   const auto training_counts = read_counts(o.counts, training_file);
-  cairn::cli::refuse_input_as_output(o.output, "--output");
-  cairn::cli::refuse_input_as_output(o.scene_output, "--scene-output");
+  cairn::cli::check_output_path(o.output, "--output");
+  cairn::cli::check_output_path(o.scene_output, "--scene-output");
   const auto training = prepare(training_file, training_counts, kind, o.threads);
   std::optional<cairn::DensityMstTrainingScenes> validation;
   std::size_t validation_scenes = 0;

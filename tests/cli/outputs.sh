@@ -86,3 +86,8 @@ for delay in 0.05 0.2 0.5; do
   fi
 done
 rm -f "$work"/.out_killed.csv.tmp-*  # a SIGKILL cannot clean up its temporary; it is never the output itself
+
+# ---- every output is checked before anything is written: a plot into a missing folder leaves no CSV ----
+rm -f out_first.csv
+expect 2 "cluster --plot in a missing folder" -- "$cairn" cluster --input out_points.csv --output out_first.csv --plot no_such_folder/p.svg
+[ ! -e out_first.csv ] && passed=$((passed + 1)) || { failed=$((failed + 1)); echo "FAILED: cluster wrote --output before refusing --plot"; }
