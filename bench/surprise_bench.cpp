@@ -17,6 +17,8 @@
 #include <cmath>
 #include <cstdint>
 #include <map>
+#include <memory>
+#include <time.h>
 #include <vector>
 
 #include <Eigen/Core>
@@ -62,6 +64,116 @@ const Data& data(std::size_t W) {
 
 cairn::EdcmPlaceModel place_model(std::size_t W) {
   cairn::EdcmPlaceModel model(W);
+  for (const auto& h : data(W).place) model.add(h);
+  return model;
+}
+
+// ---- the previous implementation ---------------------------------------------------------------------------
+
+// EdcmPlaceModel as it was before sample_surprise (kept here so that the speed-up is measured in the same run): the
+// same incremental fit and closed-form surprise (a per-word loop instead of counts of counts), and sample() by the
+// sequential Pólya urn — one uniform per draw for fresh-or-repeat, then the fresh word or the copied draw — with
+// every sample built as a SparseHistogram (a sort of its fresh draws) before it is scored. The default options
+// (prior‖posterior, no pseudo-count) only.
+class PreviousEdcmPlaceModel {
+ public:
+  using measurement_type = cairn::SparseHistogram;
+
+  explicit PreviousEdcmPlaceModel(std::size_t W) : frequency_(W, 0) {}
+
+  [[nodiscard]] std::size_t size() const noexcept { return lengths_.size(); }
+
+  void add(const cairn::SparseHistogram& z) {
+    for (const auto& e : z.entries()) {
+      ++frequency_[e.word];
+      incidences_.push_back(static_cast<std::uint32_t>(e.word));
+    }
+    lengths_.push_back(z.total_count());
+    runs_.insert(z.total_count());
+    while (log_ratio_.size() <= lengths_.size()) {
+      const auto c = static_cast<double>(log_ratio_.size());
+      log_ratio_.push_back(c > 0 ? std::log(c / (c + 1.0)) : 0.0);
+    }
+    s_ = cairn::detail::solve_concentration(runs_.runs(), total(), start(), 200, 1e-14).s;
+  }
+
+  void clear() {
+    for (const std::uint32_t w : incidences_) frequency_[w] = 0;
+    incidences_.clear();
+    lengths_.clear();
+    runs_.clear();
+    s_ = 1.0;
+  }
+
+  [[nodiscard]] double surprise(const cairn::SparseHistogram& z) const {
+    const std::size_t n = z.total_count();
+    const double prior_total = total();
+    double nnz = 0, prior_mass = 0, prior_terms = 0;
+    for (const auto& e : z.entries()) {
+      const std::uint32_t count = frequency_[e.word];
+      const auto c = static_cast<double>(count);
+      nnz += 1;
+      prior_mass += c;
+      if (c > 0) prior_terms += c * log_ratio_[count];
+    }
+    const double log_growth = std::log1p(nnz / prior_total);
+    const double posterior_s = cairn::detail::solve_concentration(runs_.runs(), prior_total + nnz, start(), 200, 1e-14,
+                                                                  cairn::detail::LengthRun{n, 1})
+                                   .s;
+    const double categorical = std::max(0.0, (prior_terms + prior_mass * log_growth) / prior_total +
+                                                 (prior_total - prior_mass) / prior_total * log_growth);
+    return cairn::detail::edcm_distinct_words(s_, n) * categorical +
+           cairn::detail::edcm_concentration_divergence(s_, posterior_s, n);
+  }
+
+  template <class Engine>
+  [[nodiscard]] cairn::SparseHistogram sample(Engine& engine) const {
+    const std::size_t n = lengths_[static_cast<std::size_t>(cairn::uniform_index(engine, lengths_.size()))];
+    std::vector<cairn::WordCount> tables;
+    tables.reserve(
+        std::min<std::size_t>(n, 64 + static_cast<std::size_t>(4 * cairn::detail::edcm_distinct_words(s_, n))));
+    std::vector<std::uint32_t> seat(n);
+    for (std::size_t k = 0; k < n; ++k) {
+      const auto kd = static_cast<double>(k);
+      const bool fresh = k == 0 || std::isinf(s_) || cairn::uniform01(engine) * (s_ + kd) < s_;
+      if (!fresh) {
+        seat[k] = seat[static_cast<std::size_t>(cairn::uniform_index(engine, k))];
+        ++tables[seat[k]].count;
+        continue;
+      }
+      const std::size_t word = incidences_[static_cast<std::size_t>(cairn::uniform_index(engine, incidences_.size()))];
+      seat[k] = static_cast<std::uint32_t>(tables.size());
+      tables.push_back({word, 1});
+    }
+    std::sort(tables.begin(), tables.end(),
+              [](const cairn::WordCount& a, const cairn::WordCount& b) { return a.word < b.word; });
+    std::vector<cairn::WordCount> entries;
+    entries.reserve(tables.size());
+    for (const cairn::WordCount& t : tables) {
+      if (!entries.empty() && entries.back().word == t.word) {
+        entries.back().count += t.count;
+      } else {
+        entries.push_back(t);
+      }
+    }
+    return cairn::SparseHistogram(frequency_.size(), std::move(entries));
+  }
+
+ private:
+  [[nodiscard]] double total() const noexcept { return static_cast<double>(incidences_.size()); }
+  [[nodiscard]] double start() const noexcept { return std::isfinite(s_) && s_ > 0 ? s_ : 1.0; }
+
+  std::vector<std::uint32_t> frequency_;
+  std::vector<std::uint32_t> incidences_;
+  std::vector<std::size_t> lengths_;
+  std::vector<double> log_ratio_;
+  cairn::detail::LengthMultiset runs_;
+  double s_ = 1.0;
+};
+static_assert(cairn::PlaceModel<PreviousEdcmPlaceModel>);
+
+PreviousEdcmPlaceModel previous_place_model(std::size_t W) {
+  PreviousEdcmPlaceModel model(W);
   for (const auto& h : data(W).place) model.add(h);
   return model;
 }
@@ -157,28 +269,111 @@ Eigen::MatrixXd dense_rows(std::size_t W) {
 
 // ---- benchmarks --------------------------------------------------------------------------------------------
 
-// One push into a LandmarkDetector whose place holds 20 histograms (then 20 + the pushes so far, all of one place):
-// expected surprise (N = 100), surprise, add, smoothing. Arg(1) = threads for the expected surprise.
-void BM_detector_step(benchmark::State& state) {
-  const auto W = static_cast<std::size_t>(state.range(0));
-  const auto& stream = data(W).stream;
-  cairn::LandmarkDetector detector(
-      place_model(W), {.window = 5, .samples = samples, .seed = 1, .threads = static_cast<int>(state.range(1))});
-  std::size_t i = 0;
-  for (auto _ : state) {
-    benchmark::DoNotOptimize(detector.push(stream[i++ % stream.size()]));
-  }
-  state.counters["place_histograms"] = static_cast<double>(detector.model().size());
+// Thread CPU time in seconds (the paired benchmarks run on one thread, so this is the work done).
+double cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
-// The expected surprise alone (N = 100 samples: Pólya urn, surprise), one thread.
+// Pushes into a LandmarkDetector whose place starts with 20 histograms; every 64 pushes (timing paused) the
+// detector starts again, so the place holds 20 … 83 histograms (mean 51.5) whatever the iteration count. κ = 10⁶
+// keeps landmarks from firing, so every push is one step: expected surprise (N = 100), surprise, add, smoothing.
+// Arg(1) = threads for the expected surprise (0 = all).
+template <class Model>
+void detector_steps(benchmark::State& state, Model (*make)(std::size_t), cairn::ExpectedSurpriseMethod method) {
+  const auto W = static_cast<std::size_t>(state.range(0));
+  const auto& stream = data(W).stream;
+  const cairn::LandmarkDetectorOptions options{.window = 5,
+                                               .samples = samples,
+                                               .seed = 1,
+                                               .threshold_factor = 1e6,
+                                               .threads = static_cast<int>(state.range(1)),
+                                               .expected_method = method};
+  auto detector = std::make_unique<cairn::LandmarkDetector<Model>>(make(W), options);
+  std::size_t i = 0, place = 0;
+  for (auto _ : state) {
+    if (i == stream.size()) {
+      state.PauseTiming();
+      detector = std::make_unique<cairn::LandmarkDetector<Model>>(make(W), options);
+      i = 0;
+      state.ResumeTiming();
+    }
+    benchmark::DoNotOptimize(detector->push(stream[i++]));
+    place += detector->model().size();
+  }
+  state.counters["mean_place_histograms"] = static_cast<double>(place) / static_cast<double>(state.iterations());
+}
+
+// The library's path: EdcmPlaceModel, each sample scored by sample_surprise.
+void BM_detector_step(benchmark::State& state) {
+  detector_steps(state, &place_model, cairn::ExpectedSurpriseMethod::fused);
+}
+// The same detector with every sample built, then scored (ExpectedSurpriseMethod::sample_then_score).
+void BM_detector_step_sample_then_score(benchmark::State& state) {
+  detector_steps(state, &place_model, cairn::ExpectedSurpriseMethod::sample_then_score);
+}
+// The previous implementation (PreviousEdcmPlaceModel above).
+void BM_detector_step_previous(benchmark::State& state) {
+  detector_steps(state, &previous_place_model, cairn::ExpectedSurpriseMethod::sample_then_score);
+}
+
+// The expected surprise alone (N = 100), one thread, place of 20. Arg(1): 0 = fused (the default), 1 = sample then
+// score, 2 = the previous implementation.
 void BM_expected_surprise(benchmark::State& state) {
   const auto W = static_cast<std::size_t>(state.range(0));
   const auto model = place_model(W);
+  const auto previous = previous_place_model(W);
+  const cairn::ExpectedSurpriseOptions options{.samples = samples,
+                                               .seed = 1,
+                                               .threads = 1,
+                                               .method = state.range(1) == 0
+                                                             ? cairn::ExpectedSurpriseMethod::fused
+                                                             : cairn::ExpectedSurpriseMethod::sample_then_score};
   std::uint64_t stream = 0;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(cairn::expected_surprise(model, {.samples = samples, .seed = 1, .threads = 1}, stream++));
+    benchmark::DoNotOptimize(state.range(1) == 2 ? cairn::expected_surprise(previous, options, stream++)
+                                                 : cairn::expected_surprise(model, options, stream++));
   }
+}
+
+// One step without the update (expected surprise + surprise, place of 20, one thread) the new way and the previous
+// way in each iteration, in thread CPU time; the ratio as a counter. Also checks that fused and sample-then-score
+// agree bit for bit (`fused_differs` counts the steps where they do not: 0 expected), and reports the two
+// implementations' mean expected surprise over the steps (different samples, the same estimator).
+void BM_paired_fused_vs_previous(benchmark::State& state) {
+  const auto W = static_cast<std::size_t>(state.range(0));
+  const auto model = place_model(W);
+  const auto previous = previous_place_model(W);
+  const auto& stream = data(W).stream;
+  const cairn::ExpectedSurpriseOptions fused{.samples = samples, .seed = 1, .threads = 1};
+  auto built = fused;
+  built.method = cairn::ExpectedSurpriseMethod::sample_then_score;
+  double t_fused = 0, t_previous = 0, mean_fused = 0, mean_previous = 0, differs = 0;
+  std::uint64_t step = 0;
+  for (auto _ : state) {
+    const auto& z = stream[step % stream.size()];
+    const double t0 = cpu_seconds();
+    const double e = cairn::expected_surprise(model, fused, step);
+    benchmark::DoNotOptimize(e + model.surprise(z));
+    const double t1 = cpu_seconds();
+    const double p = cairn::expected_surprise(previous, built, step);
+    benchmark::DoNotOptimize(p + previous.surprise(z));
+    const double t2 = cpu_seconds();
+    t_fused += t1 - t0;
+    t_previous += t2 - t1;
+    mean_fused += e;
+    mean_previous += p;
+    if (cairn::expected_surprise(model, built, step) != e) differs += 1;
+    ++step;
+  }
+  const auto n = static_cast<double>(state.iterations());
+  state.counters["fused_ms"] = 1e3 * t_fused / n;
+  state.counters["previous_ms"] = 1e3 * t_previous / n;
+  state.counters["ratio"] = t_previous / t_fused;
+  state.counters["fused_mean_expected"] = mean_fused / n;
+  state.counters["previous_mean_expected"] = mean_previous / n;
+  state.counters["fused_differs"] = differs;
 }
 
 // The same step both ways in each iteration (one thread): incremental (expected surprise + surprise on a copy-free
@@ -192,14 +387,14 @@ void BM_paired_incremental_vs_dense(benchmark::State& state) {
   std::uint64_t step = 0;
   for (auto _ : state) {
     const auto& z = stream[step % stream.size()];
-    const auto t0 = std::chrono::steady_clock::now();
+    const double t0 = cpu_seconds();
     const double a =
         cairn::expected_surprise(model, {.samples = samples, .seed = 1, .threads = 1}, step) + model.surprise(z);
-    const auto t1 = std::chrono::steady_clock::now();
+    const double t1 = cpu_seconds();
     const double b = dense_step(rows, model, z, step);
-    const auto t2 = std::chrono::steady_clock::now();
-    incremental += std::chrono::duration<double>(t1 - t0).count();
-    dense += std::chrono::duration<double>(t2 - t1).count();
+    const double t2 = cpu_seconds();
+    incremental += t1 - t0;
+    dense += t2 - t1;
     check = std::max(check, std::fabs(a - b) / b);  // the same samples: the same value up to rounding
     ++step;
   }
@@ -212,8 +407,21 @@ void BM_paired_incremental_vs_dense(benchmark::State& state) {
 
 }  // namespace
 
-BENCHMARK(BM_detector_step)->Args({10'000, 1})->Args({100'000, 1})->Args({100'000, 0})->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_expected_surprise)->Arg(10'000)->Arg(100'000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_detector_step)
+    ->Args({10'000, 1})
+    ->Args({100'000, 1})
+    ->Args({100'000, 0})
+    ->Iterations(640)
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_detector_step_sample_then_score)->Args({100'000, 1})->Iterations(640)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_detector_step_previous)
+    ->Args({10'000, 1})
+    ->Args({100'000, 1})
+    ->Args({100'000, 0})
+    ->Iterations(256)
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_expected_surprise)->ArgsProduct({{10'000, 100'000}, {0, 1, 2}})->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_paired_fused_vs_previous)->Arg(10'000)->Arg(100'000)->Iterations(200)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_paired_incremental_vs_dense)->Arg(10'000)->Arg(100'000)->Iterations(3)->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();

@@ -215,8 +215,10 @@ TEST_CASE("LandmarkDetector on EDCM place models: streaming equals an independen
       for (const double factor : {1.0, 4.0}) {
         const double eps = direction == cairn::SurpriseDirection::posterior_prior ? 0.01 : 0.0;
         const cairn::EdcmPlaceModel empty(60, {.direction = direction, .pseudo_count = eps});
+        // N = 50: with N = 20 the Monte Carlo error of the expected surprise puts κ·e on the smoothed plateau of
+        // the third boundary for about 1 seed in 10 at w = 5, κ = 4 (none of 40 seeds with N ≥ 50).
         const cairn::LandmarkDetectorOptions options{
-            .window = window, .samples = 20, .seed = 3, .threshold_factor = factor, .threads = 2};
+            .window = window, .samples = 50, .seed = 3, .threshold_factor = factor, .threads = 2};
         INFO("window " << window << " direction " << static_cast<int>(direction) << " factor " << factor);
         const auto series = cairn::detect_landmarks(empty, route, options);
         check_same(series.steps, batch_oracle(empty, route, options));

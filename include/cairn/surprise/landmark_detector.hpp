@@ -38,6 +38,8 @@ struct LandmarkDetectorOptions {
   double threshold_factor = 1.0;
   SurpriseUnits units = SurpriseUnits::nats;  ///< units of the reported surprise values (decisions do not change)
   int threads = 0;                            ///< threads of the expected surprise; results do not depend on it
+  /// How the expected surprise scores its samples (the same values either way; fused is faster).
+  ExpectedSurpriseMethod expected_method = ExpectedSurpriseMethod::fused;
 };
 
 /// The detector's verdict on one measurement (step `index`, counted from 0).
@@ -138,9 +140,12 @@ class LandmarkDetector {
   std::pair<double, double> observe(const measurement_type& z, std::size_t t) const {
     const double nan = std::numeric_limits<double>::quiet_NaN();
     if (model_.size() == 0) return {nan, nan};
-    const double e = expected_surprise(
-        model_,
-        ExpectedSurpriseOptions{.samples = options_.samples, .seed = options_.seed, .threads = options_.threads}, t);
+    const double e = expected_surprise(model_,
+                                       ExpectedSurpriseOptions{.samples = options_.samples,
+                                                               .seed = options_.seed,
+                                                               .threads = options_.threads,
+                                                               .method = options_.expected_method},
+                                       t);
     const double s = static_cast<double>(model_.surprise(z));
     return {in_units(s, options_.units), in_units(e, options_.units)};
   }

@@ -20,6 +20,7 @@
 #include "cairn/core/error.hpp"
 #include "cairn/core/random.hpp"
 #include "cairn/surprise/detail/edcm_concentration.hpp"
+#include "cairn/surprise/detail/word_set.hpp"
 #include "cairn/surprise/edcm.hpp"
 #include "cairn/surprise/histogram.hpp"
 #include "cairn/surprise/kl.hpp"
@@ -116,7 +117,9 @@ class EdcmPlaceModel {
     constexpr std::string_view function = "cairn::EdcmPlaceModel::surprise";
     require_measurements(function);
     const std::size_t n = check_histogram(z, function, "z", {.vocabulary_size = frequency_.size()});
-    return divergence(n, [&](auto&& visit) { for_each_word(z, [&](std::size_t w, std::size_t) { visit(w); }); });
+    WordProfile profile(lengths_.size());
+    for_each_word(z, [&](std::size_t w, std::size_t) { profile.add(frequency_[w]); });
+    return divergence(n, profile);
   }
 
   /// surprise for the library's own sparse histogram (what sample() returns), whose entries are valid by
@@ -129,9 +132,9 @@ class EdcmPlaceModel {
                             "must equal the model's vocabulary size W = " + std::to_string(frequency_.size()));
     }
     if (z.nonzeros() == 0) detail::throw_invalid(function, "z", "must not be empty (all counts are zero)");
-    return divergence(z.total_count(), [&](auto&& visit) {
-      for (const WordCount& e : z.entries()) visit(e.word);
-    });
+    WordProfile profile(lengths_.size());
+    for (const WordCount& e : z.entries()) profile.add(frequency_[e.word]);
+    return divergence(z.total_count(), profile);
   }
 
   /// Adds z to the place (the fit with z becomes the current one). O(nnz(z) + Newton steps · distinct lengths),
@@ -168,34 +171,25 @@ class EdcmPlaceModel {
 
   /// A histogram drawn from DCM(β) of the current fit by the Pólya urn (draw k takes a fresh word with probability
   /// s/(s + k), from the shares π_w = (c_w + ε)/(U + Wε), else repeats one of the k words drawn so far), its
-  /// length drawn uniformly from the place's lengths. Uses only `engine`. O(n + t log t) for t fresh draws.
+  /// length drawn uniformly from the place's lengths. Uses only `engine`, in this order: the length; for each draw
+  /// k ≥ 1 whether it is fresh; the word of each fresh draw; for each repeat which earlier draw it copies. (The fresh
+  /// indicators do not depend on which words were drawn, so taking them first is the same urn.) sample_surprise
+  /// reads the same numbers up to the fresh words. O(n + t log t) for t fresh draws, independent of W.
   /// Throws cairn::invalid_input when the place is empty.
   template <class Engine>
   [[nodiscard]] SparseHistogram sample(Engine& engine) const {
     require_measurements("cairn::EdcmPlaceModel::sample");
-    const std::size_t n = lengths_[static_cast<std::size_t>(uniform_index(engine, lengths_.size()))];
-    const double eps_mass = options_.pseudo_count * static_cast<double>(frequency_.size());
-    const double total = adjusted_incidences();
-    // The urn as a restaurant: `table` holds the word and count of each fresh draw, `seat` the draw each token took.
-    std::vector<WordCount> tables;
-    tables.reserve(std::min<std::size_t>(n, 64 + static_cast<std::size_t>(4 * detail::edcm_distinct_words(s_, n))));
-    std::vector<std::uint32_t> seat(n);
+    const std::size_t n = draw_length(engine);
+    // The urn as a restaurant: `tables` holds the word and count of each fresh draw, `seat` the table of each draw.
+    constexpr std::uint32_t repeat = std::numeric_limits<std::uint32_t>::max();
+    std::vector<std::uint32_t> seat(n, repeat);
+    std::uint32_t fresh = 0;
+    open_tables(n, engine, [&](std::size_t k) { seat[k] = fresh++; });
+    std::vector<WordCount> tables(fresh);
+    for (WordCount& t : tables) t.word = draw_word(engine);
     for (std::size_t k = 0; k < n; ++k) {
-      const auto kd = static_cast<double>(k);
-      const bool fresh = k == 0 || std::isinf(s_) || uniform01(engine) * (s_ + kd) < s_;
-      if (!fresh) {
-        seat[k] = seat[static_cast<std::size_t>(uniform_index(engine, k))];
-        ++tables[seat[k]].count;
-        continue;
-      }
-      std::size_t word;
-      if (eps_mass > 0 && uniform01(engine) * total < eps_mass) {
-        word = static_cast<std::size_t>(uniform_index(engine, frequency_.size()));
-      } else {
-        word = incidences_[static_cast<std::size_t>(uniform_index(engine, incidences_.size()))];
-      }
-      seat[k] = static_cast<std::uint32_t>(tables.size());
-      tables.push_back({word, 1});
+      if (seat[k] == repeat) seat[k] = seat[static_cast<std::size_t>(uniform_index(engine, k))];
+      ++tables[seat[k]].count;
     }
     // Fresh draws of the same word are one entry.
     std::sort(tables.begin(), tables.end(), [](const WordCount& a, const WordCount& b) { return a.word < b.word; });
@@ -211,6 +205,27 @@ class EdcmPlaceModel {
     return SparseHistogram(frequency_.size(), std::move(entries));
   }
 
+  /// surprise(sample(engine)) without building the sample: the EDCM surprise depends on a histogram only through its
+  /// length and its distinct words, and the urn's distinct words are those of its fresh draws, so this draws the
+  /// length, the fresh indicators and the fresh words exactly as sample() does (the same numbers from `engine`) and
+  /// skips the repeats, the counts and the sorting. Equal to surprise(sample(e)) for a copy e of the engine, to
+  /// the last bit (both sum by counts of counts). O(n + t) for t fresh draws, no allocation for t ≤ 512 and places
+  /// of ≤ 512 histograms. Thread-safe (const). Throws cairn::invalid_input when the place is empty.
+  template <class Engine>
+  [[nodiscard]] double sample_surprise(Engine& engine) const {
+    require_measurements("cairn::EdcmPlaceModel::sample_surprise");
+    const std::size_t n = draw_length(engine);
+    std::size_t fresh = 0;
+    open_tables(n, engine, [&](std::size_t) { ++fresh; });
+    detail::WordSet seen(fresh);
+    WordProfile profile(lengths_.size());
+    for (std::size_t t = 0; t < fresh; ++t) {
+      const std::size_t w = draw_word(engine);
+      if (seen.insert(static_cast<std::uint32_t>(w))) profile.add(frequency_[w]);
+    }
+    return divergence(n, profile);
+  }
+
  private:
   static constexpr std::size_t max_iterations = 200;
   static constexpr double tolerance = 1e-14;
@@ -221,27 +236,80 @@ class EdcmPlaceModel {
                                                           : EdcmBoundary::none;
   }
 
-  /// The divergence for a measurement of length n whose words `for_words(visit)` passes to visit(w).
-  template <class ForWords>
-  [[nodiscard]] double divergence(std::size_t n, ForWords&& for_words) const {
+  /// Counts of counts of a histogram's distinct words: m_c = how many of them the place's histograms hold c times
+  /// (c = 0 … D). The surprise needs nothing else of the words, and sums over c do not depend on the words' order.
+  class WordProfile {
+   public:
+    explicit WordProfile(std::size_t histograms) : words_(histograms + 1, 0) {}
+    void add(std::uint32_t document_frequency) noexcept {
+      ++words_[document_frequency];
+      ++distinct_;
+    }
+    [[nodiscard]] std::size_t distinct() const noexcept { return distinct_; }
+    [[nodiscard]] std::size_t size() const noexcept { return words_.size(); }
+    [[nodiscard]] std::uint32_t operator[](std::size_t c) const noexcept { return words_[c]; }
+
+   private:
+    detail::ScratchBuffer<std::uint32_t, 512> words_;
+    std::size_t distinct_ = 0;
+  };
+
+  /// n, drawn uniformly from the place's lengths.
+  template <class Engine>
+  [[nodiscard]] std::size_t draw_length(Engine& engine) const {
+    return lengths_[static_cast<std::size_t>(uniform_index(engine, lengths_.size()))];
+  }
+
+  /// Calls fresh(k) for each draw k < n of the urn that takes a fresh word: draw 0 always, draw k ≥ 1 with
+  /// probability s/(s + k) (one uniform each; none at the edges s = 0, every draw at s = ∞).
+  template <class Engine, class Fresh>
+  void open_tables(std::size_t n, Engine& engine, Fresh&& fresh) const {
+    if (n == 0) return;
+    fresh(std::size_t{0});
+    if (s_ == 0.0) return;
+    if (std::isinf(s_)) {
+      for (std::size_t k = 1; k < n; ++k) fresh(k);
+      return;
+    }
+    for (std::size_t k = 1; k < n; ++k) {
+      if (uniform01(engine) * (s_ + static_cast<double>(k)) < s_) fresh(k);
+    }
+  }
+
+  /// A word drawn from π_w = (c_w + ε)/(U + Wε): uniform over the incidence list, or (with probability Wε/(U + Wε))
+  /// uniform over the vocabulary.
+  template <class Engine>
+  [[nodiscard]] std::size_t draw_word(Engine& engine) const {
+    const double eps_mass = options_.pseudo_count * static_cast<double>(frequency_.size());
+    if (eps_mass > 0 && uniform01(engine) * adjusted_incidences() < eps_mass) {
+      return static_cast<std::size_t>(uniform_index(engine, frequency_.size()));
+    }
+    return incidences_[static_cast<std::size_t>(uniform_index(engine, incidences_.size()))];
+  }
+
+  /// The divergence for a measurement of length n with the distinct words `z`.
+  [[nodiscard]] double divergence(std::size_t n, const WordProfile& z) const {
     const double eps = options_.pseudo_count;
-    // Σ over the words of z of c′_w = c_w + ε, of the prior and posterior categorical terms.
+    // Σ over the words of z of c′_w = c_w + ε, of the prior and posterior categorical terms, grouped by c_w.
     const double prior_total = adjusted_incidences();
-    double nnz = 0, prior_mass = 0, prior_terms = 0, posterior_terms = 0;
+    const auto nnz = static_cast<double>(z.distinct());
+    std::uint64_t seen_mass = 0;
+    double prior_terms = 0, posterior_terms = 0;
     bool unseen = false;
-    for_words([&](std::size_t w) {
-      const std::uint32_t count = frequency_[w];
+    for (std::size_t count = 0; count < z.size(); ++count) {
+      const std::uint32_t words = z[count];
+      if (words == 0) continue;
+      seen_mass += static_cast<std::uint64_t>(words) * count;
       const double c = static_cast<double>(count) + eps;
-      nnz += 1;
-      prior_mass += c;
       if (c > 0) {
         const double log_ratio = log_ratio_[count];  // ln(c′_w / (c′_w + 1))
-        prior_terms += c * log_ratio;
-        posterior_terms -= (c + 1.0) * log_ratio;
+        prior_terms += static_cast<double>(words) * (c * log_ratio);
+        posterior_terms -= static_cast<double>(words) * ((c + 1.0) * log_ratio);
       } else {
         unseen = true;
       }
-    });
+    }
+    const double prior_mass = static_cast<double>(seen_mass) + nnz * eps;
     const double posterior_total = prior_total + nnz;
     const double log_growth = std::log1p(nnz / prior_total);  // ln(U′_p / U′_q)
     const detail::ConcentrationSolution posterior = solve_posterior(n, posterior_total);
