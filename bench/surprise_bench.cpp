@@ -17,7 +17,9 @@
 #include <cmath>
 #include <cstdint>
 #include <map>
+#include <limits>
 #include <memory>
+#include <span>
 #include <time.h>
 #include <vector>
 
@@ -70,11 +72,61 @@ cairn::EdcmPlaceModel place_model(std::size_t W) {
 
 // ---- the previous implementation ---------------------------------------------------------------------------
 
+// The concentration solve as it was: F(s) summed run by run with concentration_term (the s-only parts recomputed for
+// every length), and a step below u's last bit at the root taken as leaving the bracket (u then jumps by e^4 and
+// bisects back: about 1 solve in 7 on these data took 30–50 steps instead of 3–4).
+double previous_solve(std::span<const cairn::detail::LengthRun> runs, double target, double start,
+                      cairn::detail::LengthRun extra = {}) {
+  constexpr double tolerance = 1e-14;
+  double histograms = static_cast<double>(extra.histograms);
+  double tokens = static_cast<double>(extra.histograms) * static_cast<double>(extra.length);
+  for (const auto& run : runs) {
+    histograms += static_cast<double>(run.histograms);
+    tokens += static_cast<double>(run.histograms) * static_cast<double>(run.length);
+  }
+  if (!(target > histograms)) return 0.0;
+  if (!(target < tokens)) return std::numeric_limits<double>::infinity();
+  double lo = -std::numeric_limits<double>::infinity(), hi = std::numeric_limits<double>::infinity();
+  double u = std::log(start > 0 && std::isfinite(start) ? start : 1.0);
+  for (int it = 1; it <= 200; ++it) {
+    double value = 0, slope = 0;
+    for (const auto& run : runs) {
+      const auto t = cairn::detail::concentration_term(std::exp(u), run.length);
+      value += static_cast<double>(run.histograms) * t.value;
+      slope += static_cast<double>(run.histograms) * t.log_derivative;
+    }
+    if (extra.histograms > 0) {
+      const auto t = cairn::detail::concentration_term(std::exp(u), extra.length);
+      value += static_cast<double>(extra.histograms) * t.value;
+      slope += static_cast<double>(extra.histograms) * t.log_derivative;
+    }
+    const double residual = value - target;
+    if (residual == 0.0) break;
+    if (residual < 0) {
+      lo = u;
+    } else {
+      hi = u;
+    }
+    double next = slope > 0 ? u - residual / slope : std::numeric_limits<double>::quiet_NaN();
+    if (!(next > lo && next < hi)) {
+      if (std::isfinite(lo) && std::isfinite(hi)) {
+        next = 0.5 * (lo + hi);
+      } else {
+        next = residual < 0 ? u + 4.0 : u - 4.0;
+      }
+    }
+    const double change = std::fabs(next - u);
+    u = next;
+    if (change <= tolerance * std::max(1.0, std::fabs(u))) break;
+  }
+  return std::exp(u);
+}
+
 // EdcmPlaceModel as it was before sample_surprise (kept here so that the speed-up is measured in the same run): the
 // same incremental fit and closed-form surprise (a per-word loop instead of counts of counts), and sample() by the
 // sequential Pólya urn — one uniform per draw for fresh-or-repeat, then the fresh word or the copied draw — with
-// every sample built as a SparseHistogram (a sort of its fresh draws) before it is scored. The default options
-// (prior‖posterior, no pseudo-count) only.
+// every sample built as a SparseHistogram (a sort of its fresh draws) before it is scored, and the concentration
+// solve above. The default options (prior‖posterior, no pseudo-count) only.
 class PreviousEdcmPlaceModel {
  public:
   using measurement_type = cairn::SparseHistogram;
@@ -94,7 +146,7 @@ class PreviousEdcmPlaceModel {
       const auto c = static_cast<double>(log_ratio_.size());
       log_ratio_.push_back(c > 0 ? std::log(c / (c + 1.0)) : 0.0);
     }
-    s_ = cairn::detail::solve_concentration(runs_.runs(), total(), start(), 200, 1e-14).s;
+    s_ = previous_solve(runs_.runs(), total(), start());
   }
 
   void clear() {
@@ -117,9 +169,7 @@ class PreviousEdcmPlaceModel {
       if (c > 0) prior_terms += c * log_ratio_[count];
     }
     const double log_growth = std::log1p(nnz / prior_total);
-    const double posterior_s = cairn::detail::solve_concentration(runs_.runs(), prior_total + nnz, start(), 200, 1e-14,
-                                                                  cairn::detail::LengthRun{n, 1})
-                                   .s;
+    const double posterior_s = previous_solve(runs_.runs(), prior_total + nnz, start(), {n, 1});
     const double categorical = std::max(0.0, (prior_terms + prior_mass * log_growth) / prior_total +
                                                  (prior_total - prior_mass) / prior_total * log_growth);
     return cairn::detail::edcm_distinct_words(s_, n) * categorical +

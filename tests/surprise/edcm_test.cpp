@@ -1,8 +1,12 @@
 // EDCM (Elkan 2006): the maximum-likelihood fit against a hand-checked vector and the score equations, the two
 // edges of the concentration equation, the pseudo-count, the log-likelihood against its formula, and bad input.
+#include <cairn/core/random.hpp>
+#include <cairn/surprise/detail/edcm_concentration.hpp>
 #include <cairn/surprise/edcm.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <numeric>
 #include <vector>
@@ -202,4 +206,33 @@ TEST_CASE("fit_edcm and edcm_log_likelihood: bad input", "[edcm][input]") {
         "cairn::edcm_log_likelihood: histogram.vocabulary_size() = 3: must equal the model's vocabulary size W = 4");
   CHECK(invalid_input_message([&] { (void)cairn::edcm_log_likelihood(Eigen::VectorXd::Zero(4), model); }) ==
         "cairn::edcm_log_likelihood: histogram: must not be empty (all counts are zero)");
+}
+
+TEST_CASE("solve_concentration: Newton stops at the root instead of leaving the bracket", "[edcm]") {
+  // Posterior solves as the place model makes them (start at the prior's s, one extra length): at the root the
+  // residual is rounding noise and the Newton step can be below u's last bit; that is convergence (an earlier
+  // version took it for a step out of the bracket, jumped by e^4 and bisected back for 30-50 steps).
+  cairn::detail::LengthMultiset runs;
+  cairn::Rng rng(5);
+  std::vector<std::uint64_t> lengths;
+  for (int d = 0; d < 20; ++d) {
+    lengths.push_back(500 + cairn::uniform_index(rng, 200));
+    runs.insert(lengths.back());
+  }
+  const double incidences = 20 * 300;
+  const auto prior = cairn::detail::solve_concentration(runs.runs(), incidences);
+  REQUIRE(prior.converged);
+  std::size_t most = 0;
+  for (int i = 0; i < 2000; ++i) {
+    const std::uint64_t n = lengths[static_cast<std::size_t>(cairn::uniform_index(rng, lengths.size()))];
+    const double target = incidences + 250 + static_cast<double>(cairn::uniform_index(rng, 60));
+    const auto posterior = cairn::detail::solve_concentration(runs.runs(), target, prior.s, 200, 1e-14, {n, 1});
+    REQUIRE(posterior.converged);
+    most = std::max(most, posterior.iterations);
+    // The root: F(s) = target to rounding.
+    const double f = cairn::detail::concentration_sum(posterior.s, runs.runs()).value +
+                     cairn::detail::concentration_term(posterior.s, n).value;
+    CHECK(f == Approx(target).epsilon(1e-13));
+  }
+  CHECK(most <= 6);
 }

@@ -157,6 +157,9 @@ class EdcmPlaceModel {
         length_runs_.runs(), adjusted_incidences(), start_guess(), max_iterations, tolerance);
     s_ = solution.s;
     boundary_ = boundary_of(solution.boundary);
+    // F over the place's lengths at the posterior solves' first iterate (the same for every surprise until the next
+    // add), so that each of them saves one pass over the distinct lengths.
+    start_sum_ = detail::concentration_sum(std::exp(std::log(start_guess())), length_runs_.runs());
   }
 
   /// Forgets every measurement. O(incidences).
@@ -167,6 +170,7 @@ class EdcmPlaceModel {
     length_runs_.clear();
     s_ = 1.0;
     boundary_ = EdcmBoundary::none;
+    start_sum_ = {};
   }
 
   /// A histogram drawn from DCM(β) of the current fit by the Pólya urn (draw k takes a fresh word with probability
@@ -345,7 +349,7 @@ class EdcmPlaceModel {
   /// s of the fit with one more histogram of length n and U′ = posterior_total.
   [[nodiscard]] detail::ConcentrationSolution solve_posterior(std::size_t n, double posterior_total) const {
     return detail::solve_concentration(length_runs_.runs(), posterior_total, start_guess(), max_iterations, tolerance,
-                                       detail::LengthRun{n, 1});
+                                       detail::LengthRun{n, 1}, &start_sum_);
   }
 
   EdcmPlaceOptions options_;
@@ -356,6 +360,7 @@ class EdcmPlaceModel {
   detail::LengthMultiset length_runs_;
   double s_ = 1.0;
   EdcmBoundary boundary_ = EdcmBoundary::none;
+  detail::ConcentrationTerm start_sum_;  // concentration_sum at start_guess() over length_runs_
 };
 
 /// Several sensors at once (Ranganathan & Dellaert §I: "surprises of several sensors add"): one measurement is a

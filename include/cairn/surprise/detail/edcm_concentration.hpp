@@ -46,11 +46,51 @@ inline ConcentrationTerm concentration_term(double s, std::uint64_t n) {
   return t;
 }
 
+/// concentration_term at one s for many lengths: the parts of f(s, n) that depend on s alone (the shift of s to at
+/// least 12 in ψ(s + n) − ψ(s), ψ's asymptotic tail there, ψ′(s)) are computed once, so that each length n > 32
+/// costs one log1p and two short series. term(n) equals concentration_term(s, n) bit for bit.
+class ConcentrationPoint {
+ public:
+  explicit ConcentrationPoint(double s) : s_(s), shifted_(s) {
+    if (!(s > 0 && std::isfinite(s))) return;  // term() then defers to concentration_term (which rejects such s)
+    while (shifted_ < asymptotic_threshold) {  // as digamma_difference does for m > 32
+      head_ += 1.0 / shifted_;
+      shifted_ += 1.0;
+      shift_ += 1.0;
+    }
+    tail_ = digamma_asymptotic_tail(shifted_);
+    trigamma_s_ = trigamma(s);
+    ready_ = true;
+  }
+
+  [[nodiscard]] ConcentrationTerm term(std::uint64_t n) const {
+    if (n <= digamma_difference_direct_terms || !ready_) return concentration_term(s_, n);
+    const double remaining = static_cast<double>(n) - shift_;
+    const double end = shifted_ + remaining;
+    const double tails = digamma_asymptotic_tail(end) - tail_;
+    ConcentrationTerm t;
+    t.value = s_ * (head_ + (std::log1p(remaining / shifted_) + tails));
+    const double squares = trigamma_s_ - trigamma(s_ + static_cast<double>(n));
+    t.log_derivative = std::max(0.0, t.value - s_ * s_ * squares);
+    return t;
+  }
+
+ private:
+  double s_;
+  double shifted_;
+  double head_ = 0.0;
+  double shift_ = 0.0;
+  double tail_ = 0.0;
+  double trigamma_s_ = 0.0;
+  bool ready_ = false;
+};
+
 /// F(s) = Σ_runs histograms · f(s, length), with its log-s derivative.
 inline ConcentrationTerm concentration_sum(double s, std::span<const LengthRun> runs) {
+  const ConcentrationPoint point(s);
   ConcentrationTerm total;
   for (const LengthRun& run : runs) {
-    const ConcentrationTerm t = concentration_term(s, run.length);
+    const ConcentrationTerm t = point.term(run.length);
     const auto m = static_cast<double>(run.histograms);
     total.value += m * t.value;
     total.log_derivative += m * t.log_derivative;
@@ -78,9 +118,12 @@ struct ConcentrationSolution {
 /// to a bracket that every step narrows (bisection when a step would leave it). `start` > 0 is the first guess.
 /// O(iterations · runs · 32).
 /// `extra` adds one more run without copying the multiset (the posterior's new measurement; histograms = 0 for none).
+/// `at_start`, when given, is concentration_sum(exp(log(start)), runs) — F over `runs` at the first iterate, which a
+/// caller solving many times from one start has already (EdcmPlaceModel keeps it for its posterior solves); the
+/// result is then the same as without it, one evaluation of F cheaper.
 inline ConcentrationSolution solve_concentration(std::span<const LengthRun> runs, double target, double start = 1.0,
                                                  std::size_t max_iterations = 200, double tolerance = 1e-14,
-                                                 LengthRun extra = {}) {
+                                                 LengthRun extra = {}, const ConcentrationTerm* at_start = nullptr) {
   ConcentrationSolution out;
   double histograms = static_cast<double>(extra.histograms);
   double tokens = static_cast<double>(extra.histograms) * static_cast<double>(extra.length);
@@ -104,7 +147,7 @@ inline ConcentrationSolution solve_concentration(std::span<const LengthRun> runs
   out.converged = false;
   for (std::size_t it = 1; it <= max_iterations; ++it) {
     out.iterations = it;
-    ConcentrationTerm f = concentration_sum(std::exp(u), runs);
+    ConcentrationTerm f = it == 1 && at_start != nullptr ? *at_start : concentration_sum(std::exp(u), runs);
     if (extra.histograms > 0) {
       const ConcentrationTerm e = concentration_term(std::exp(u), extra.length);
       f.value += static_cast<double>(extra.histograms) * e.value;
@@ -122,6 +165,16 @@ inline ConcentrationSolution solve_concentration(std::span<const LengthRun> runs
       hi = u;
     }
     double next = f.log_derivative > 0 ? u - residual / f.log_derivative : std::numeric_limits<double>::quiet_NaN();
+    // A Newton step below the tolerance is convergence even when it does not move u strictly inside the bracket:
+    // at the root the residual is rounding noise, the step can be smaller than u's last bit (next == u, an endpoint
+    // of the bracket), and treating that as "outside" would throw u away by e^4 and bisect back for ~40 steps.
+    const double resolution = tolerance * std::max(1.0, std::fabs(u));
+    if (std::fabs(next - u) <= resolution) {
+      out.last_change = std::fabs(next - u);
+      u = next;
+      out.converged = true;
+      break;
+    }
     if (!(next > lo && next < hi)) {
       // Outside the bracket (or no slope): bisect when bracketed, else move out by a factor e^4 towards the root.
       if (std::isfinite(lo) && std::isfinite(hi)) {
