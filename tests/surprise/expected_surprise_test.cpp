@@ -182,3 +182,20 @@ TEST_CASE("EdcmPlaceModel sampling agrees with an independent Polya urn (DcmSamp
     check(ours_distinct, theirs_distinct);
   }
 }
+
+TEST_CASE("EdcmPlaceModel: a cleared and refilled place samples and scores as a fresh one", "[expected]") {
+  const auto first = make_place(12, 400, 150, 7, 30);
+  const auto second = make_place(13, 400, 150, 5, 30);
+  auto reused = fitted(400, {.pseudo_count = 0.01}, first);
+  reused.clear();
+  for (const auto& h : second) reused.add(h);
+  const auto fresh = fitted(400, {.pseudo_count = 0.01}, second);
+  for (std::size_t w = 0; w < 400; ++w) CHECK(reused.document_frequency(w) == fresh.document_frequency(w));
+  CHECK(reused.concentration() == fresh.concentration());
+  for (std::uint64_t i = 0; i < 100; ++i) {
+    cairn::Rng a = cairn::Rng::stream(9, i);
+    cairn::Rng b = a;
+    CHECK(reused.sample_surprise(a) == fresh.sample_surprise(b));
+    CHECK(reused.surprise(first[i % first.size()]) == fresh.surprise(first[i % first.size()]));
+  }
+}

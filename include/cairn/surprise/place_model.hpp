@@ -9,6 +9,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <tuple>
@@ -56,13 +57,15 @@ struct EdcmPlaceOptions {
 };
 
 /// The EDCM place model of Ranganathan & Dellaert (§VI.C-D) kept incrementally: it stores the document frequencies
-/// c_w (a dense array of W counters), the multiset of histogram lengths and every (histogram, word) incidence, so
-/// that the maximum-likelihood fit with or without a measurement z differs only in the words of z and one length:
-/// surprise(z) and add(z) cost O(nnz(z) + Newton steps · distinct lengths), never O(W) (clear() costs O(incidences)).
-/// The fits are exactly those of fit_edcm on the same histograms (with the same pseudo-count).
+/// c_w (a dense array of W slot indices, and c_w for each of the K words the place has seen), the multiset of
+/// histogram lengths and every (histogram, word) incidence, so that the maximum-likelihood fit with or without a
+/// measurement z differs only in the words of z and one length: surprise(z) and add(z) cost O(nnz(z) + D + Newton
+/// steps · distinct lengths), never O(W) (clear() costs O(K + incidences)). The fits are exactly those of fit_edcm
+/// on the same histograms (with the same pseudo-count).
 /// sample() draws from the DCM with α = β (Ranganathan & Dellaert's generative model) by the Pólya urn, with the
 /// histogram length drawn uniformly from the lengths seen at the place: O(n + t log t) per sample (t fresh draws),
-/// independent of W. Thread safety: const members may run concurrently; add and clear need exclusive access.
+/// independent of W; sample_surprise() scores such a draw without building it, in O(n + t + K/64 + D) plus the
+/// posterior's Newton solve. Thread safety: const members may run concurrently; add and clear need exclusive access.
 class EdcmPlaceModel {
  public:
   using measurement_type = SparseHistogram;
@@ -71,7 +74,7 @@ class EdcmPlaceModel {
   /// Throws cairn::invalid_input for W = 0 or W ≥ 2^32, a negative or non-finite pseudo-count, or posterior_prior with
   /// a zero pseudo-count.
   explicit EdcmPlaceModel(std::size_t vocabulary_size, EdcmPlaceOptions options = {})
-      : options_(options), frequency_(vocabulary_size, 0) {
+      : options_(options), word_slot_(vocabulary_size, 0) {
     constexpr std::string_view function = "cairn::EdcmPlaceModel";
     if (vocabulary_size == 0) detail::throw_invalid(function, "vocabulary_size", vocabulary_size, "must be >= 1");
     if (vocabulary_size > std::numeric_limits<std::uint32_t>::max()) {
@@ -87,7 +90,7 @@ class EdcmPlaceModel {
     }
   }
 
-  [[nodiscard]] std::size_t vocabulary_size() const noexcept { return frequency_.size(); }
+  [[nodiscard]] std::size_t vocabulary_size() const noexcept { return word_slot_.size(); }
   [[nodiscard]] const EdcmPlaceOptions& options() const noexcept { return options_; }
   /// D, the number of histograms in the place.
   [[nodiscard]] std::size_t size() const noexcept { return lengths_.size(); }
@@ -95,30 +98,30 @@ class EdcmPlaceModel {
   [[nodiscard]] double concentration() const noexcept { return s_; }
   [[nodiscard]] EdcmBoundary boundary() const noexcept { return boundary_; }
   /// c_w, the number of histograms of the place that hold word w. O(1).
-  [[nodiscard]] std::size_t document_frequency(std::size_t word) const { return frequency_.at(word); }
+  [[nodiscard]] std::size_t document_frequency(std::size_t word) const { return frequency(word_slot_.at(word)); }
 
   /// The current fit as an EdcmModel (s and the W word shares). O(W).
   [[nodiscard]] EdcmModel model() const {
-    EdcmModel m{s_, Eigen::VectorXd(static_cast<Eigen::Index>(frequency_.size()))};
+    EdcmModel m{s_, Eigen::VectorXd(static_cast<Eigen::Index>(word_slot_.size()))};
     const double total = adjusted_incidences();
-    for (std::size_t w = 0; w < frequency_.size(); ++w) {
+    for (std::size_t w = 0; w < word_slot_.size(); ++w) {
       m.word_shares[static_cast<Eigen::Index>(w)] =
-          (static_cast<double>(frequency_[w]) + options_.pseudo_count) / total;
+          (static_cast<double>(frequency(word_slot_[w])) + options_.pseudo_count) / total;
     }
     return m;
   }
 
   /// The surprise of z in nats: the divergence (options().direction) between the EDCM fitted to the place and the
-  /// EDCM fitted to the place plus z, for histograms of z's length (edcm_kl_divergence). O(nnz(z) + Newton steps ·
+  /// EDCM fitted to the place plus z, for histograms of z's length (edcm_kl_divergence). O(nnz(z) + D + Newton steps ·
   /// distinct lengths). Throws cairn::invalid_input when the place is empty, or for a histogram over another W, a
   /// bad count or word index, or an all-zero histogram.
   template <Histogram H>
   [[nodiscard]] double surprise(const H& z) const {
     constexpr std::string_view function = "cairn::EdcmPlaceModel::surprise";
     require_measurements(function);
-    const std::size_t n = check_histogram(z, function, "z", {.vocabulary_size = frequency_.size()});
+    const std::size_t n = check_histogram(z, function, "z", {.vocabulary_size = word_slot_.size()});
     WordProfile profile(lengths_.size());
-    for_each_word(z, [&](std::size_t w, std::size_t) { profile.add(frequency_[w]); });
+    for_each_word(z, [&](std::size_t w, std::size_t) { profile.add(frequency(word_slot_[w])); });
     return divergence(n, profile);
   }
 
@@ -127,13 +130,13 @@ class EdcmPlaceModel {
   [[nodiscard]] double surprise(const SparseHistogram& z) const {
     constexpr std::string_view function = "cairn::EdcmPlaceModel::surprise";
     require_measurements(function);
-    if (z.vocabulary_size() != frequency_.size()) {
+    if (z.vocabulary_size() != word_slot_.size()) {
       detail::throw_invalid(function, "z.vocabulary_size()", z.vocabulary_size(),
-                            "must equal the model's vocabulary size W = " + std::to_string(frequency_.size()));
+                            "must equal the model's vocabulary size W = " + std::to_string(word_slot_.size()));
     }
     if (z.nonzeros() == 0) detail::throw_invalid(function, "z", "must not be empty (all counts are zero)");
     WordProfile profile(lengths_.size());
-    for (const WordCount& e : z.entries()) profile.add(frequency_[e.word]);
+    for (const WordCount& e : z.entries()) profile.add(frequency(word_slot_[e.word]));
     return divergence(z.total_count(), profile);
   }
 
@@ -142,10 +145,16 @@ class EdcmPlaceModel {
   template <Histogram H>
   void add(const H& z) {
     constexpr std::string_view function = "cairn::EdcmPlaceModel::add";
-    const std::size_t n = check_histogram(z, function, "z", {.vocabulary_size = frequency_.size()});
+    const std::size_t n = check_histogram(z, function, "z", {.vocabulary_size = word_slot_.size()});
     for_each_word(z, [&](std::size_t w, std::size_t) {
-      ++frequency_[w];
-      incidences_.push_back(static_cast<std::uint32_t>(w));
+      std::uint32_t& slot = word_slot_[w];
+      if (slot == 0) {  // the place's first histogram with word w
+        slot_word_.push_back(static_cast<std::uint32_t>(w));
+        slot_frequency_.push_back(0);
+        slot = static_cast<std::uint32_t>(slot_word_.size());
+      }
+      ++slot_frequency_[slot - 1];
+      incidences_.push_back(slot - 1);
     });
     lengths_.push_back(n);
     length_runs_.insert(n);
@@ -164,7 +173,9 @@ class EdcmPlaceModel {
 
   /// Forgets every measurement. O(incidences).
   void clear() noexcept {
-    for (const std::uint32_t w : incidences_) frequency_[w] = 0;
+    for (const std::uint32_t w : slot_word_) word_slot_[w] = 0;
+    slot_word_.clear();
+    slot_frequency_.clear();
     incidences_.clear();
     lengths_.clear();
     length_runs_.clear();
@@ -190,7 +201,7 @@ class EdcmPlaceModel {
     std::uint32_t fresh = 0;
     open_tables(n, engine, [&](std::size_t k) { seat[k] = fresh++; });
     std::vector<WordCount> tables(fresh);
-    for (WordCount& t : tables) t.word = draw_word(engine);
+    for (WordCount& t : tables) t.word = draw_word(engine).word;
     for (std::size_t k = 0; k < n; ++k) {
       if (seat[k] == repeat) seat[k] = seat[static_cast<std::size_t>(uniform_index(engine, k))];
       ++tables[seat[k]].count;
@@ -206,26 +217,41 @@ class EdcmPlaceModel {
         entries.push_back(t);
       }
     }
-    return SparseHistogram(frequency_.size(), std::move(entries));
+    return SparseHistogram(word_slot_.size(), std::move(entries));
   }
 
   /// surprise(sample(engine)) without building the sample: the EDCM surprise depends on a histogram only through its
   /// length and its distinct words, and the urn's distinct words are those of its fresh draws, so this draws the
   /// length, the fresh indicators and the fresh words exactly as sample() does (the same numbers from `engine`) and
   /// skips the repeats, the counts and the sorting. Equal to surprise(sample(e)) for a copy e of the engine, to
-  /// the last bit (both sum by counts of counts). O(n + t) for t fresh draws, no allocation for t ≤ 512 and places
-  /// of ≤ 512 histograms. Thread-safe (const). Throws cairn::invalid_input when the place is empty.
+  /// the last bit (both sum by counts of counts). O(n + t + K/64 + D) for t fresh draws and K words seen at the
+  /// place, plus the posterior's Newton solve; no allocation for places of ≤ 4096 words and ≤ 511 histograms (the
+  /// ε part, with a pseudo-count, uses a small hash set). Thread-safe (const). Throws cairn::invalid_input when the
+  /// place is empty.
   template <class Engine>
   [[nodiscard]] double sample_surprise(Engine& engine) const {
     require_measurements("cairn::EdcmPlaceModel::sample_surprise");
     const std::size_t n = draw_length(engine);
     std::size_t fresh = 0;
     open_tables(n, engine, [&](std::size_t) { ++fresh; });
-    detail::WordSet seen(fresh);
+    // Words of the place are told apart by their slot (a bit each), others (the ε part) by a hash set.
+    detail::ScratchBuffer<std::uint64_t, 64> seen(slot_word_.size() / 64 + 1, 0);
+    std::optional<detail::WordSet> unseen;
     WordProfile profile(lengths_.size());
     for (std::size_t t = 0; t < fresh; ++t) {
-      const std::size_t w = draw_word(engine);
-      if (seen.insert(static_cast<std::uint32_t>(w))) profile.add(frequency_[w]);
+      const Draw d = draw_word(engine);
+      if (d.slot != 0) {
+        const std::uint32_t k = d.slot - 1;
+        std::uint64_t& bits = seen[k / 64];
+        const std::uint64_t bit = std::uint64_t{1} << (k % 64);
+        if ((bits & bit) == 0) {
+          bits |= bit;
+          profile.add(slot_frequency_[k]);
+        }
+      } else {
+        if (!unseen) unseen.emplace(fresh - t);
+        if (unseen->insert(static_cast<std::uint32_t>(d.word))) profile.add(0);
+      }
     }
     return divergence(n, profile);
   }
@@ -280,15 +306,28 @@ class EdcmPlaceModel {
     }
   }
 
+  /// A drawn word and its slot + 1 among the place's words (0 for a word the place has not seen).
+  struct Draw {
+    std::size_t word;
+    std::uint32_t slot;
+  };
+
   /// A word drawn from π_w = (c_w + ε)/(U + Wε): uniform over the incidence list, or (with probability Wε/(U + Wε))
   /// uniform over the vocabulary.
   template <class Engine>
-  [[nodiscard]] std::size_t draw_word(Engine& engine) const {
-    const double eps_mass = options_.pseudo_count * static_cast<double>(frequency_.size());
+  [[nodiscard]] Draw draw_word(Engine& engine) const {
+    const double eps_mass = options_.pseudo_count * static_cast<double>(word_slot_.size());
     if (eps_mass > 0 && uniform01(engine) * adjusted_incidences() < eps_mass) {
-      return static_cast<std::size_t>(uniform_index(engine, frequency_.size()));
+      const auto w = static_cast<std::size_t>(uniform_index(engine, word_slot_.size()));
+      return {w, word_slot_[w]};
     }
-    return incidences_[static_cast<std::size_t>(uniform_index(engine, incidences_.size()))];
+    const std::uint32_t k = incidences_[static_cast<std::size_t>(uniform_index(engine, incidences_.size()))];
+    return {slot_word_[k], k + 1};
+  }
+
+  /// c_w for a word's slot + 1 (0: the place has not seen it).
+  [[nodiscard]] std::uint32_t frequency(std::uint32_t slot) const noexcept {
+    return slot == 0 ? 0 : slot_frequency_[slot - 1];
   }
 
   /// The divergence for a measurement of length n with the distinct words `z`.
@@ -341,7 +380,7 @@ class EdcmPlaceModel {
 
   /// U + W·ε.
   [[nodiscard]] double adjusted_incidences() const noexcept {
-    return static_cast<double>(incidences_.size()) + options_.pseudo_count * static_cast<double>(frequency_.size());
+    return static_cast<double>(incidences_.size()) + options_.pseudo_count * static_cast<double>(word_slot_.size());
   }
 
   [[nodiscard]] double start_guess() const noexcept { return std::isfinite(s_) && s_ > 0 ? s_ : 1.0; }
@@ -353,10 +392,13 @@ class EdcmPlaceModel {
   }
 
   EdcmPlaceOptions options_;
-  std::vector<std::uint32_t> frequency_;   // c_w
-  std::vector<std::uint32_t> incidences_;  // one word per (histogram, word) incidence: a draw from c_w / U
-  std::vector<std::size_t> lengths_;       // n_d, in arrival order
-  std::vector<double> log_ratio_;          // ln((c + ε)/(c + ε + 1)) for c = 0 … D
+  // The K words the place has seen get slots 0 … K − 1 in order of appearance.
+  std::vector<std::uint32_t> word_slot_;       // W entries: the word's slot + 1, 0 if the place has not seen it
+  std::vector<std::uint32_t> slot_word_;       // the word of each slot
+  std::vector<std::uint32_t> slot_frequency_;  // c_w of each slot's word
+  std::vector<std::uint32_t> incidences_;      // one slot per (histogram, word) incidence: a draw from c_w / U
+  std::vector<std::size_t> lengths_;           // n_d, in arrival order
+  std::vector<double> log_ratio_;              // ln((c + ε)/(c + ε + 1)) for c = 0 … D
   detail::LengthMultiset length_runs_;
   double s_ = 1.0;
   EdcmBoundary boundary_ = EdcmBoundary::none;
