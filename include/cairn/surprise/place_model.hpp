@@ -171,7 +171,7 @@ class EdcmPlaceModel {
     start_sum_ = detail::concentration_sum(std::exp(std::log(start_guess())), length_runs_.runs());
   }
 
-  /// Forgets every measurement. O(incidences).
+  /// Forgets every measurement. O(K + incidences) for the K words the place has seen.
   void clear() noexcept {
     for (const std::uint32_t w : slot_word_) word_slot_[w] = 0;
     slot_word_.clear();
