@@ -87,7 +87,34 @@ void BM_activate(benchmark::State& state) {
       cairn::detail::hamming_kernel_name(cairn::detail::hamming_kernel_for(cairn::detail::active_kernel_isa()))));
 }
 
-// One forced Hamming kernel over all addresses, one thread (distances into a 16 KB buffer per block).
+// Batched activation: activate_many over B cues (one pass over the addresses, each 64 KiB block tested against every
+// cue while it is in L2). per_cue is the time of one cue (seconds)'s activation; addr_GBs counts the addresses once per
+// cue, so it is the bandwidth B single scans would need to match (it can exceed the machine's read bandwidth).
+void BM_activate_many(benchmark::State& state) {
+  const auto m = static_cast<std::size_t>(state.range(0));
+  const auto n = static_cast<std::size_t>(state.range(1));
+  const auto r = static_cast<std::size_t>(state.range(2));
+  const int threads = static_cast<int>(state.range(3));
+  const auto batch = static_cast<std::size_t>(state.range(4));
+  Setup& s = setup(m, n, r);
+  (void)cairn::bench::machine_limits();
+  std::vector<cairn::BitVector> cues;
+  for (std::size_t c = 0; c < batch; ++c) cues.push_back(shared_vector(2, c, n));  // cue 0 = BM_activate's query
+  std::size_t active = 0;
+  for (auto _ : state) {
+    const auto sets = s.memory->activate_many(cues, cairn::Threads{threads});
+    active = sets[0].size();
+    benchmark::DoNotOptimize(sets.data());
+  }
+  state.counters["active"] = static_cast<double>(active);
+  // seconds per cue (rate of cues, inverted): the time of the batch over B
+  state.counters["per_cue"] = benchmark::Counter(static_cast<double>(batch) * static_cast<double>(state.iterations()),
+                                                 benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  report_bandwidth(state, m * cairn::bit_words(n) * 8 * batch, threads);
+}
+
+// One forced Hamming kernel over all addresses, one thread: the radius test of activate() (hamming_rows_within,
+// 4096 locations per call) without the active set's bookkeeping.
 void BM_scan_kernel(benchmark::State& state) {
   const auto kernel = static_cast<cairn::detail::hamming_kernel>(state.range(0));
   if (!cairn::detail::hamming_kernel_supported(kernel)) {
@@ -98,15 +125,15 @@ void BM_scan_kernel(benchmark::State& state) {
   (void)cairn::bench::machine_limits();
   const std::size_t words = cairn::bit_words(1000);
   const auto addresses = s.memory->addresses();
-  std::vector<std::uint32_t> buffer(4096);
+  std::vector<std::uint32_t> rows(4096);
+  std::vector<std::uint32_t> distances(4096);
   std::size_t active = 0;
   for (auto _ : state) {
     active = 0;
     for (std::size_t first = 0; first < 1000000; first += 4096) {
       const std::size_t count = std::min<std::size_t>(4096, 1000000 - first);
-      cairn::detail::hamming_rows(kernel, addresses.data() + first * words, words, s.query.words().data(), count,
-                                  buffer.data());
-      for (std::size_t i = 0; i < count; ++i) active += buffer[i] <= 451 ? 1U : 0U;
+      active += cairn::detail::hamming_rows_within(kernel, addresses.data() + first * words, words,
+                                                   s.query.words().data(), count, 451, rows.data(), distances.data());
     }
     benchmark::DoNotOptimize(active);
   }
@@ -142,17 +169,39 @@ using cairn::detail::hamming_kernel;
 
 }  // namespace
 
-BENCHMARK(BM_activate)->Args({1000000, 1000, 451, 1})->Args({1000000, 1000, 451, 2})->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_activate)->Args({100000, 256, 103, 1})->Args({100000, 256, 103, 2})->Unit(benchmark::kMillisecond);
+// One thread: CPU time (pin the process, e.g. taskset -c 1, on a shared machine). Two threads: wall time (the
+// main thread's CPU time would count only its half).
+BENCHMARK(BM_activate)->Args({1000000, 1000, 451, 1})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_activate)->Args({1000000, 1000, 451, 2})->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_activate)->Args({100000, 256, 103, 1})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_activate)->Args({100000, 256, 103, 2})->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_activate_many)
+    ->Args({1000000, 1000, 451, 1, 4})
+    ->Args({1000000, 1000, 451, 1, 16})
+    ->Args({1000000, 1000, 451, 1, 64})
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_activate_many)
+    ->Args({1000000, 1000, 451, 2, 16})
+    ->Args({1000000, 1000, 451, 2, 64})
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_scan_kernel)
     ->Arg(static_cast<int>(hamming_kernel::avx512_vpopcntdq))
     ->Arg(static_cast<int>(hamming_kernel::avx2_lookup))
     ->Arg(static_cast<int>(hamming_kernel::popcnt))
     ->Arg(static_cast<int>(hamming_kernel::portable))
     ->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_read)->Args({1000000, 1000, 451, 1})->Args({1000000, 1000, 451, 2})->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_write)->Args({1000000, 1000, 451, 1})->Args({1000000, 1000, 451, 2})->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_read)->Args({100000, 256, 103, 1})->Args({100000, 256, 103, 2})->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_write)->Args({100000, 256, 103, 1})->Args({100000, 256, 103, 2})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_read)->Args({1000000, 1000, 451, 1})->Args({100000, 256, 103, 1})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_write)->Args({1000000, 1000, 451, 1})->Args({100000, 256, 103, 1})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_read)
+    ->Args({1000000, 1000, 451, 2})
+    ->Args({100000, 256, 103, 2})
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_write)
+    ->Args({1000000, 1000, 451, 2})
+    ->Args({100000, 256, 103, 2})
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();

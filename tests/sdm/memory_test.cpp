@@ -91,6 +91,86 @@ TEST_CASE("sdm: every Hamming kernel equals the portable one", "[sdm][memory][ke
   }
 }
 
+TEST_CASE("sdm: every Hamming kernel's radius test equals a filter of the portable distances",
+          "[sdm][memory][kernels]") {
+  using cairn::detail::hamming_kernel;
+  cairn::Rng rng(8);
+  // counts around the 8-row groups of the VPOPCNTDQ kernel (0-7 rows left over), widths with and without a tail
+  for (const std::size_t words : {1U, 2U, 5U, 8U, 9U, 15U, 16U, 17U, 24U}) {
+    for (const std::size_t count : {1U, 7U, 8U, 9U, 16U, 61U, 64U, 200U}) {
+      std::vector<std::uint64_t> rows(words * count);
+      std::vector<std::uint64_t> query(words);
+      for (auto& w : query) w = rng();
+      for (std::size_t i = 0; i < count; ++i) {  // rows at distances spread over [0, 64·words]: flip ~i% of bits
+        for (std::size_t w = 0; w < words; ++w) {
+          std::uint64_t flip = 0;
+          for (int b = 0; b < 64; ++b) {
+            if (cairn::uniform_index(rng, 100) < (i * 7) % 101) flip |= std::uint64_t{1} << b;
+          }
+          rows[i * words + w] = query[w] ^ flip;
+        }
+      }
+      std::vector<std::uint32_t> all(count);
+      cairn::detail::hamming_rows(hamming_kernel::portable, rows.data(), words, query.data(), count, all.data());
+      for (const std::uint32_t radius :
+           {0U, static_cast<std::uint32_t>(16 * words), static_cast<std::uint32_t>(32 * words),
+            static_cast<std::uint32_t>(64 * words)}) {
+        std::vector<std::uint32_t> expected_rows, expected_distances;
+        for (std::size_t i = 0; i < count; ++i) {
+          if (all[i] <= radius) {
+            expected_rows.push_back(static_cast<std::uint32_t>(i));
+            expected_distances.push_back(all[i]);
+          }
+        }
+        for (const auto k : cairn::detail::all_hamming_kernels) {
+          if (!cairn::detail::hamming_kernel_supported(k)) continue;
+          INFO("kernel " << cairn::detail::hamming_kernel_name(k) << ", words " << words << ", count " << count
+                         << ", radius " << radius);
+          std::vector<std::uint32_t> hit_rows(count, 777), hit_distances(count, 777);
+          const std::size_t hits = cairn::detail::hamming_rows_within(k, rows.data(), words, query.data(), count,
+                                                                      radius, hit_rows.data(), hit_distances.data());
+          hit_rows.resize(hits);
+          hit_distances.resize(hits);
+          CHECK(hit_rows == expected_rows);
+          CHECK(hit_distances == expected_distances);
+        }
+      }
+    }
+  }
+}
+
+TEST_CASE("sdm: activate_many equals activate cue by cue, for every instruction set and thread count",
+          "[sdm][memory]") {
+  static const auto isas = cairn::testing::kernel_isas_under_test("sdm batched activation");
+  CAIRN_TEST_FOR_EACH_KERNEL_ISA(isas);
+  for (const std::size_t bits : {300U, 1000U}) {
+    // 9000 locations: two scan blocks and a partial one; 1000 bits: the unrolled 16-word kernel
+    const cairn::SparseDistributedMemory<> memory(small(bits, 9000, bits * 45 / 100));
+    cairn::Rng rng(21);
+    std::vector<cairn::BitVector> cues;
+    for (int c = 0; c < 7; ++c) cues.push_back(cairn::BitVector::random(bits, rng));
+    cues.push_back(memory.address(8999));  // distance 0 to the last location
+    for (const int threads : {1, 2}) {
+      INFO("bits " << bits << ", threads " << threads);
+      const auto many = memory.activate_many(cues, cairn::Threads{threads});
+      REQUIRE(many.size() == cues.size());
+      for (std::size_t c = 0; c < cues.size(); ++c) {
+        const auto one = memory.activate(cues[c], cairn::Threads{1});
+        CHECK(many[c].locations == one.locations);
+        CHECK(many[c].distances == one.distances);
+      }
+      CHECK(!many.back().empty());
+      CHECK(many.back().locations.back() == 8999);
+      const auto reads = memory.read_many(cues, cairn::Threads{threads});
+      CHECK(reads[3].sums == memory.read(cues[3]).sums);
+    }
+  }
+  const cairn::SparseDistributedMemory<> memory(small(64, 100, 20));
+  CHECK(memory.activate_many(std::vector<cairn::BitVector>{}).empty());
+  CHECK_THROWS_WITH(memory.activate_many(std::vector<cairn::BitVector>{cairn::BitVector(64), cairn::BitVector(63)}),
+                    Catch::Contains("cues[1].size()"));
+}
+
 TEST_CASE("sdm: activation by radius matches a brute-force scan for every instruction set", "[sdm][memory]") {
   const cairn::SparseDistributedMemory<> memory(small(300, 5000, 128));
   cairn::Rng rng(5);

@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <limits>
 #include <memory>
+#include <new>
 #include <span>
 #include <string>
 #include <type_traits>
@@ -95,21 +96,30 @@ namespace detail {
 struct SdmAccess;
 
 inline constexpr std::size_t sdm_scan_block = 4096;
+/// activate_many: bytes of addresses tested against every cue before the next ones are read (fits the L2 cache).
+inline constexpr std::size_t sdm_batch_bytes = std::size_t{64} << 10;
 
-/// std::allocator plus the transparent-huge-page hint: the M·N/8 bytes of addresses are scanned front to back on
-/// every access, and 2 MiB pages spare the scan a TLB miss every 4 KiB.
+/// Aligned storage plus the transparent-huge-page hint: the M·N/8 bytes of addresses are scanned front to back on
+/// every access, and 2 MiB pages spare the scan a TLB miss every 4 KiB. Arrays of huge_page_min_bytes or more start
+/// on a 2 MiB boundary (every page of them can be a huge page), smaller ones on a 64-byte cache line (so a row of
+/// 16 words is two whole lines).
 template <class T>
 struct HugePageAllocator {
   using value_type = T;
   HugePageAllocator() = default;
   template <class U>
   constexpr HugePageAllocator(const HugePageAllocator<U>&) noexcept {}  // NOLINT(google-explicit-constructor)
-  [[nodiscard]] T* allocate(std::size_t n) {
-    T* p = std::allocator<T>{}.allocate(n);
-    advise_huge_pages(p, n * sizeof(T));
-    return p;
+  static constexpr std::align_val_t alignment(std::size_t bytes) noexcept {
+    return std::align_val_t{bytes >= huge_page_min_bytes ? huge_page_bytes : std::size_t{64}};
   }
-  void deallocate(T* p, std::size_t n) noexcept { std::allocator<T>{}.deallocate(p, n); }
+  [[nodiscard]] T* allocate(std::size_t n) {
+    if (n > std::numeric_limits<std::size_t>::max() / sizeof(T)) throw std::bad_array_new_length();
+    const std::size_t bytes = n * sizeof(T);
+    void* p = ::operator new(bytes, alignment(bytes));
+    advise_huge_pages(p, bytes);
+    return static_cast<T*>(p);
+  }
+  void deallocate(T* p, std::size_t n) noexcept { ::operator delete(p, alignment(n * sizeof(T))); }
   template <class U>
   friend bool operator==(const HugePageAllocator&, const HugePageAllocator<U>&) noexcept {
     return true;
@@ -277,17 +287,9 @@ class SparseDistributedMemory {
       parallel_for(
           blocks,
           [&](std::size_t b) {
-            std::uint32_t buffer[detail::sdm_scan_block];
             const std::size_t first = b * detail::sdm_scan_block;
             const std::size_t count = std::min(detail::sdm_scan_block, parameters_.locations - first);
-            detail::hamming_rows(kernel, addresses_.data() + first * words_, words_, address.words().data(), count,
-                                 buffer);
-            for (std::size_t i = 0; i < count; ++i) {
-              if (buffer[i] <= r) {
-                parts[b].locations.push_back(first + i);
-                parts[b].distances.push_back(buffer[i]);
-              }
-            }
+            scan_radius(kernel, first, count, address.words().data(), r, parts[b]);
           },
           threads.count);
     } else if (parameters_.activation == SdmActivation::nearest) {
@@ -330,6 +332,57 @@ class SparseDistributedMemory {
           threads.count);
     }
     return detail::concatenate_active_sets(parts);
+  }
+
+  /// The activations of several addresses, result[c] = activate(cues[c]). With the radius rule the addresses are
+  /// read once for all the cues: each block of locations (about 64 KiB of addresses, which stays in the core's L2
+  /// cache) is tested against every cue before the next block is read, so B cues cost about one pass of memory
+  /// traffic plus B times the XOR/popcount arithmetic, instead of B passes (see the speed section of
+  /// docs/sdm.md). The other rules activate each cue in turn. Cost: O(M·N/64·B) operations, one pass over the
+  /// M·N/8 bytes of addresses (radius). Throws cairn::invalid_input for a cue of the wrong width.
+  /// Thread safety: as activate(); the results are the same for any thread count.
+  [[nodiscard]] std::vector<SdmActiveSet> activate_many(std::span<const BitVector> cues, Threads threads = {}) const {
+    constexpr const char* fn = "cairn::SparseDistributedMemory::activate_many";
+    for (std::size_t c = 0; c < cues.size(); ++c) {
+      check_width(fn, "cues[" + std::to_string(c) + "]", cues[c], parameters_.address_bits);
+    }
+    std::vector<SdmActiveSet> out;
+    out.reserve(cues.size());
+    if (parameters_.activation != SdmActivation::radius || cues.size() <= 1) {
+      for (const auto& cue : cues) out.push_back(activate(cue, threads));
+      return out;
+    }
+    const std::size_t blocks = block_count(parameters_.locations, detail::sdm_scan_block);
+    std::vector<std::vector<SdmActiveSet>> parts(cues.size(), std::vector<SdmActiveSet>(blocks));  // [cue][block]
+    const detail::hamming_kernel kernel = detail::hamming_kernel_for(detail::active_kernel_isa());
+    const auto r = static_cast<std::uint32_t>(parameters_.radius);
+    const std::size_t sub =
+        std::clamp<std::size_t>(detail::sdm_batch_bytes / (words_ * sizeof(std::uint64_t)), 1, detail::sdm_scan_block);
+    parallel_for(
+        blocks,
+        [&](std::size_t b) {
+          const std::size_t first = b * detail::sdm_scan_block;
+          const std::size_t count = std::min(detail::sdm_scan_block, parameters_.locations - first);
+          for (std::size_t s = 0; s < count; s += sub) {
+            const std::size_t n = std::min(sub, count - s);
+            for (std::size_t c = 0; c < cues.size(); ++c) {
+              scan_radius(kernel, first + s, n, cues[c].words().data(), r, parts[c][b]);
+            }
+          }
+        },
+        threads.count);
+    for (const auto& p : parts) out.push_back(detail::concatenate_active_sets(p));
+    return out;
+  }
+
+  /// Reads at several addresses, result[c] = read(cues[c]); the activations are found by activate_many (one pass
+  /// over the addresses for the radius rule). Throws as activate_many.
+  [[nodiscard]] std::vector<SdmRead> read_many(std::span<const BitVector> cues, Threads threads = {}) const {
+    const std::vector<SdmActiveSet> active = activate_many(cues, threads);
+    std::vector<SdmRead> out;
+    out.reserve(active.size());
+    for (const auto& a : active) out.push_back(read(a, threads));
+    return out;
   }
 
   /// Writes `data` at `address`: for every active location and data bit b, counter += (data_b ? +1 : −1),
@@ -576,6 +629,20 @@ class SparseDistributedMemory {
                   coordinates_.begin() + static_cast<std::ptrdiff_t>(i * k + k));
       }
     });
+  }
+
+  // Appends the locations of [first, first + count) within Hamming distance r of `query` to `out`, ascending
+  // (count <= sdm_scan_block).
+  void scan_radius(detail::hamming_kernel kernel, std::size_t first, std::size_t count, const std::uint64_t* query,
+                   std::uint32_t r, SdmActiveSet& out) const {
+    std::uint32_t rows[detail::sdm_scan_block];
+    std::uint32_t dist[detail::sdm_scan_block];
+    const std::size_t hits =
+        detail::hamming_rows_within(kernel, addresses_.data() + first * words_, words_, query, count, r, rows, dist);
+    for (std::size_t h = 0; h < hits; ++h) {
+      out.locations.push_back(first + rows[h]);
+      out.distances.push_back(dist[h]);
+    }
   }
 
   static void check_width(const char* fn, const std::string& argument, const BitVector& v, std::size_t bits) {

@@ -110,56 +110,158 @@ CAIRN_DETAIL_TARGET_POP
 
 #if defined(CAIRN_DETAIL_KERNEL_AVX512)
 #define CAIRN_DETAIL_TARGET_AVX512_VPOPCNTDQ CAIRN_DETAIL_TARGET_AVX512 ",avx512vpopcntdq"
+// The 8-row group must be inlined into its loop (a call passes the eight accumulators through memory: measured
+// 1.4x slower); GCC 12 does not inline it on its own.
+#define CAIRN_DETAIL_HAMMING_INLINE inline __attribute__((always_inline))
 CAIRN_DETAIL_TARGET_PUSH(CAIRN_DETAIL_TARGET_AVX512_VPOPCNTDQ)
-// Sum of the 8 lanes. Not _mm512_reduce_add_epi64 or _mm512_castsi512_si256: GCC 12 builds both from an undefined
-// register and warns (-Wmaybe-uninitialized) at -O2; the zero-masked extracts do not.
-inline std::uint64_t hamming_lane_sum(__m512i v) noexcept {
-  const __m256i quad =
-      _mm256_add_epi64(_mm512_maskz_extracti64x4_epi64(0xff, v, 0), _mm512_maskz_extracti64x4_epi64(0xff, v, 1));
-  const __m128i pair = _mm_add_epi64(_mm256_castsi256_si128(quad), _mm256_extracti128_si256(quad, 1));
-  return static_cast<std::uint64_t>(_mm_cvtsi128_si64(pair)) + static_cast<std::uint64_t>(_mm_extract_epi64(pair, 1));
+// Lane j of the result = the sum of the 8 lanes of v[j]: a transpose-and-add tree (3 levels, 7 adds and 14
+// shuffles for 8 rows) instead of 8 horizontal sums (about 8 shuffles and adds each): the scan's arithmetic
+// then stays below the memory stream.
+CAIRN_DETAIL_HAMMING_INLINE __m512i hamming_transpose_sum8(const __m512i* v) noexcept {
+  const __m512i t0 =
+      _mm512_add_epi64(_mm512_maskz_unpacklo_epi64(0xff, v[0], v[1]), _mm512_maskz_unpackhi_epi64(0xff, v[0], v[1]));
+  const __m512i t1 =
+      _mm512_add_epi64(_mm512_maskz_unpacklo_epi64(0xff, v[2], v[3]), _mm512_maskz_unpackhi_epi64(0xff, v[2], v[3]));
+  const __m512i t2 =
+      _mm512_add_epi64(_mm512_maskz_unpacklo_epi64(0xff, v[4], v[5]), _mm512_maskz_unpackhi_epi64(0xff, v[4], v[5]));
+  const __m512i t3 =
+      _mm512_add_epi64(_mm512_maskz_unpacklo_epi64(0xff, v[6], v[7]), _mm512_maskz_unpackhi_epi64(0xff, v[6], v[7]));
+  // t0: per 128-bit lane k, (row 0, row 1) partial sums of words 2k, 2k+1 (t1: rows 2, 3; …)
+  const __m512i a = _mm512_setr_epi64(0, 1, 8, 9, 4, 5, 12, 13);
+  const __m512i b = _mm512_setr_epi64(2, 3, 10, 11, 6, 7, 14, 15);
+  const __m512i s0 = _mm512_add_epi64(_mm512_permutex2var_epi64(t0, a, t1), _mm512_permutex2var_epi64(t0, b, t1));
+  const __m512i s1 = _mm512_add_epi64(_mm512_permutex2var_epi64(t2, a, t3), _mm512_permutex2var_epi64(t2, b, t3));
+  // s0: lanes 0-3 rows 0-3 (words 0-3 of each 8), lanes 4-7 rows 0-3 (words 4-7); s1 the same for rows 4-7
+  const __m512i c = _mm512_setr_epi64(0, 1, 2, 3, 8, 9, 10, 11);
+  const __m512i d = _mm512_setr_epi64(4, 5, 6, 7, 12, 13, 14, 15);
+  return _mm512_add_epi64(_mm512_permutex2var_epi64(s0, c, s1), _mm512_permutex2var_epi64(s0, d, s1));
 }
-inline void hamming_rows_avx512_vpopcntdq(const std::uint64_t* rows, std::size_t words, const std::uint64_t* query,
-                                          std::size_t count, std::uint32_t* out) noexcept {
+
+// Software prefetch distance of the scan: 16 KiB ahead of the rows being counted (measured on Zen 5: 8 KiB is too
+// close, 64 KiB no better; the hardware prefetcher alone leaves the scan at ~0.8 of the read bandwidth).
+inline constexpr std::size_t hamming_prefetch_bytes = 16384;
+
+// The distances of the 8 rows at `p`, lane j = row j (rows_here < 8: only the first rows_here rows are read, the
+// other lanes are 0). Words = the row width when known at compile time (16: N = 1000 or 1024, fully unrolled),
+// else 0 and `words` gives it. Prefetches the group 16 KiB ahead (prefetches never fault: reading past the rows is
+// harmless).
+template <std::size_t Words>
+CAIRN_DETAIL_HAMMING_INLINE __m512i hamming_group8(const std::uint64_t* p, std::size_t words,
+                                                   const std::uint64_t* query) noexcept {
+  if constexpr (Words != 0) words = Words;
+  const std::uintptr_t ahead = reinterpret_cast<std::uintptr_t>(p) + hamming_prefetch_bytes;  // integer arithmetic:
+  for (std::size_t k = 0; k < words; ++k) {  // the address may lie past the array (no pointer is formed to it)
+    _mm_prefetch(reinterpret_cast<const char*>(ahead + 64 * k), _MM_HINT_T0);
+  }
+  __m512i v[8];
+  for (std::size_t j = 0; j < 8; ++j) v[j] = _mm512_setzero_si512();
+  const std::size_t full = words / 8 * 8;
+  for (std::size_t w = 0; w < full; w += 8) {
+    const __m512i q = _mm512_loadu_si512(query + w);
+    for (std::size_t j = 0; j < 8; ++j) {
+      v[j] = _mm512_add_epi64(v[j], _mm512_popcnt_epi64(_mm512_xor_si512(_mm512_loadu_si512(p + j * words + w), q)));
+    }
+  }
+  if (words != full) {
+    const auto tail = static_cast<__mmask8>((1U << (words - full)) - 1U);
+    const __m512i q = _mm512_maskz_loadu_epi64(tail, query + full);
+    for (std::size_t j = 0; j < 8; ++j) {
+      v[j] = _mm512_add_epi64(
+          v[j], _mm512_popcnt_epi64(_mm512_xor_si512(_mm512_maskz_loadu_epi64(tail, p + j * words + full), q)));
+    }
+  }
+  return hamming_transpose_sum8(v);
+}
+
+// The last rows_here < 8 rows (once per call: not unrolled).
+inline __m512i hamming_group_partial(const std::uint64_t* p, std::size_t words, const std::uint64_t* query,
+                                     std::size_t rows_here) noexcept {
+  __m512i v[8];
   const std::size_t full = words / 8 * 8;
   const auto tail = static_cast<__mmask8>((1U << (words - full)) - 1U);
-  if (words == 16) {  // N = 1000 or 1024: two registers of query kept, two rows in flight
-    const __m512i q0 = _mm512_loadu_si512(query);
-    const __m512i q1 = _mm512_loadu_si512(query + 8);
-    std::size_t i = 0;
-    for (; i + 2 <= count; i += 2) {
-      const std::uint64_t* r = rows + i * 16;
-      const __m512i a = _mm512_add_epi64(_mm512_popcnt_epi64(_mm512_xor_si512(_mm512_loadu_si512(r), q0)),
-                                         _mm512_popcnt_epi64(_mm512_xor_si512(_mm512_loadu_si512(r + 8), q1)));
-      const __m512i b = _mm512_add_epi64(_mm512_popcnt_epi64(_mm512_xor_si512(_mm512_loadu_si512(r + 16), q0)),
-                                         _mm512_popcnt_epi64(_mm512_xor_si512(_mm512_loadu_si512(r + 24), q1)));
-      out[i] = static_cast<std::uint32_t>(hamming_lane_sum(a));
-      out[i + 1] = static_cast<std::uint32_t>(hamming_lane_sum(b));
-    }
-    for (; i < count; ++i) {
-      const std::uint64_t* r = rows + i * 16;
-      out[i] = static_cast<std::uint32_t>(
-          hamming_lane_sum(_mm512_add_epi64(_mm512_popcnt_epi64(_mm512_xor_si512(_mm512_loadu_si512(r), q0)),
-                                            _mm512_popcnt_epi64(_mm512_xor_si512(_mm512_loadu_si512(r + 8), q1)))));
-    }
-    return;
-  }
-  for (std::size_t i = 0; i < count; ++i) {
-    const std::uint64_t* row = rows + i * words;
-    __m512i acc = _mm512_setzero_si512();
+  for (std::size_t j = 0; j < 8; ++j) {
+    v[j] = _mm512_setzero_si512();
+    if (j >= rows_here) continue;
     for (std::size_t w = 0; w < full; w += 8) {
-      acc = _mm512_add_epi64(
-          acc, _mm512_popcnt_epi64(_mm512_xor_si512(_mm512_loadu_si512(row + w), _mm512_loadu_si512(query + w))));
+      v[j] = _mm512_add_epi64(v[j], _mm512_popcnt_epi64(_mm512_xor_si512(_mm512_loadu_si512(p + j * words + w),
+                                                                         _mm512_loadu_si512(query + w))));
     }
     if (tail != 0) {
-      acc = _mm512_add_epi64(acc, _mm512_popcnt_epi64(_mm512_xor_si512(_mm512_maskz_loadu_epi64(tail, row + full),
-                                                                       _mm512_maskz_loadu_epi64(tail, query + full))));
+      v[j] = _mm512_add_epi64(v[j],
+                              _mm512_popcnt_epi64(_mm512_xor_si512(_mm512_maskz_loadu_epi64(tail, p + j * words + full),
+                                                                   _mm512_maskz_loadu_epi64(tail, query + full))));
     }
-    out[i] = static_cast<std::uint32_t>(hamming_lane_sum(acc));
   }
+  return hamming_transpose_sum8(v);
+}
+
+template <std::size_t Words>
+inline void hamming_rows_avx512_fixed(const std::uint64_t* rows, std::size_t words, const std::uint64_t* query,
+                                      std::size_t count, std::uint32_t* out) noexcept {
+  std::size_t i = 0;
+  for (; i + 8 <= count; i += 8) {
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(out + i),
+                        _mm512_maskz_cvtepi64_epi32(0xff, hamming_group8<Words>(rows + i * words, words, query)));
+  }
+  if (i < count) {
+    const __m256i d =
+        _mm512_maskz_cvtepi64_epi32(0xff, hamming_group_partial(rows + i * words, words, query, count - i));
+    _mm256_mask_storeu_epi32(out + i, static_cast<__mmask8>((1U << (count - i)) - 1U), d);
+  }
+}
+
+inline void hamming_rows_avx512_vpopcntdq(const std::uint64_t* rows, std::size_t words, const std::uint64_t* query,
+                                          std::size_t count, std::uint32_t* out) noexcept {
+  if (words == 16) {
+    hamming_rows_avx512_fixed<16>(rows, words, query, count, out);
+  } else {
+    hamming_rows_avx512_fixed<0>(rows, words, query, count, out);
+  }
+}
+
+// Appends the rows of the group at row `first` whose lanes of `d` are within the radius (`hits_mask`, rare).
+inline std::size_t hamming_append_hits(__m512i d, unsigned hits_mask, std::size_t first, std::uint32_t* hit_rows,
+                                       std::uint32_t* hit_distances, std::size_t hits) noexcept {
+  alignas(32) std::uint32_t dist[8];
+  _mm256_store_si256(reinterpret_cast<__m256i*>(dist), _mm512_maskz_cvtepi64_epi32(0xff, d));
+  for (; hits_mask != 0; hits_mask &= hits_mask - 1) {
+    const auto j = static_cast<unsigned>(std::countr_zero(hits_mask));
+    hit_rows[hits] = static_cast<std::uint32_t>(first + j);
+    hit_distances[hits] = dist[j];
+    ++hits;
+  }
+  return hits;
+}
+
+template <std::size_t Words>
+inline std::size_t hamming_within_avx512_fixed(const std::uint64_t* rows, std::size_t words, const std::uint64_t* query,
+                                               std::size_t count, std::uint32_t radius, std::uint32_t* hit_rows,
+                                               std::uint32_t* hit_distances) noexcept {
+  const __m512i r = _mm512_set1_epi64(static_cast<long long>(radius));
+  std::size_t hits = 0;
+  std::size_t i = 0;
+  for (; i + 8 <= count; i += 8) {
+    const __m512i d = hamming_group8<Words>(rows + i * words, words, query);
+    const auto m = static_cast<unsigned>(_mm512_cmple_epu64_mask(d, r));
+    if (m != 0) hits = hamming_append_hits(d, m, i, hit_rows, hit_distances, hits);  // rare: p ≈ 0.001 (Kanerva)
+  }
+  if (i < count) {
+    const __m512i d = hamming_group_partial(rows + i * words, words, query, count - i);
+    const auto m = static_cast<unsigned>(_mm512_cmple_epu64_mask(d, r)) & ((1U << (count - i)) - 1U);
+    if (m != 0) hits = hamming_append_hits(d, m, i, hit_rows, hit_distances, hits);
+  }
+  return hits;
+}
+
+inline std::size_t hamming_within_avx512_vpopcntdq(const std::uint64_t* rows, std::size_t words,
+                                                   const std::uint64_t* query, std::size_t count, std::uint32_t radius,
+                                                   std::uint32_t* hit_rows, std::uint32_t* hit_distances) noexcept {
+  if (words == 16) return hamming_within_avx512_fixed<16>(rows, words, query, count, radius, hit_rows, hit_distances);
+  return hamming_within_avx512_fixed<0>(rows, words, query, count, radius, hit_rows, hit_distances);
 }
 CAIRN_DETAIL_TARGET_POP
 #undef CAIRN_DETAIL_TARGET_AVX512_VPOPCNTDQ
+#undef CAIRN_DETAIL_HAMMING_INLINE
 #endif
 
 /// out[i] = popcount(rows[i·words … i·words + words) XOR query) for i < count, with kernel `k` (which must be
@@ -186,6 +288,32 @@ inline void hamming_rows(hamming_kernel k, const std::uint64_t* rows, std::size_
       scalar::hamming_rows_popcount(rows, words, query, count, out);
       return;
   }
+}
+
+/// The rows within Hamming distance `radius` of `query`: for each row i < count (ascending) with
+/// popcount(row_i XOR query) <= radius, writes i to hit_rows and the distance to hit_distances; returns how many.
+/// Both outputs must have room for `count` values (hit_distances is also the scratch buffer of the kernels that
+/// count all distances first). Same kernels, cost and preconditions as hamming_rows; the VPOPCNTDQ kernel tests
+/// 8 rows per compare and writes only the hits. Thread safety: pure function of its arguments.
+inline std::size_t hamming_rows_within(hamming_kernel k, const std::uint64_t* rows, std::size_t words,
+                                       const std::uint64_t* query, std::size_t count, std::uint32_t radius,
+                                       std::uint32_t* hit_rows, std::uint32_t* hit_distances) noexcept {
+#if defined(CAIRN_DETAIL_KERNEL_AVX512)
+  if (k == hamming_kernel::avx512_vpopcntdq) {
+    return hamming_within_avx512_vpopcntdq(rows, words, query, count, radius, hit_rows, hit_distances);
+  }
+#endif
+  hamming_rows(k, rows, words, query, count, hit_distances);
+  std::size_t hits = 0;
+  for (std::size_t i = 0; i < count; ++i) {  // compacts in place: hits <= i
+    const std::uint32_t d = hit_distances[i];
+    if (d <= radius) {
+      hit_rows[hits] = static_cast<std::uint32_t>(i);
+      hit_distances[hits] = d;
+      ++hits;
+    }
+  }
+  return hits;
 }
 
 }  // namespace cairn::detail
