@@ -127,56 +127,40 @@ class Progress {
   std::chrono::steady_clock::time_point last_;
 };
 
-// ---- the arithmetic memory: saved as its parameters and the written rows, rebuilt on load ---------------------
-
-constexpr const char* arithmetic_format = "cairn-arithmetic-sdm-replay-1";
+// ---- the arithmetic memory: saved with save_arithmetic_sdm; the metadata records the tool's settings (and, for
+// a route stored with --sequence, the stored views, so that `follow` can recognise where it is) --------------------
 
 struct ArithmeticFile {
-  cairn::ArithmeticSdmParameters parameters;
+  cairn::ArithmeticSequenceMemory route;  // memory + the stored views (empty views for a memory of items)
   bool sequence = false;
-  std::vector<std::vector<double>> rows;
 };
 
 bool is_arithmetic_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) cairn::throw_invalid_input("cairn sdm", "--memory", "\"" + path + "\"", "cannot be opened for reading");
-  return in.peek() == '{';
+  return cairn::sdm_file_kind(path) == cairn::SdmFileKind::arithmetic;
 }
 
 ArithmeticFile load_arithmetic(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  json j;
+  std::string text;
+  auto memory = cairn::load_arithmetic_sdm(path, &text);
+  json meta = json::parse(text, nullptr, false);
+  if (!meta.is_object() || meta.value("encoding", "") != "arithmetic") {
+    cairn::throw_invalid_input("cairn sdm", "--memory", "\"" + path + "\"",
+                               "was not written by cairn sdm store (no encoding recorded)");
+  }
+  const bool sequence = meta.value("sequence", false);
+  std::vector<std::vector<int>> views;
+  std::vector<unsigned char> ends;
   try {
-    in >> j;
+    views = meta.value("views", std::vector<std::vector<int>>{});
+    ends = meta.value("ends", std::vector<unsigned char>{});
   } catch (const json::exception& e) {
     cairn::throw_invalid_input("cairn sdm", "--memory", "\"" + path + "\"",
-                               std::string("is not a memory: ") + e.what());
+                               std::string("has unreadable stored views: ") + e.what());
   }
-  if (j.value("format", "") != arithmetic_format) {
-    cairn::throw_invalid_input("cairn sdm", "--memory", "\"" + path + "\"", "is not a cairn SDM file");
-  }
-  ArithmeticFile f;
-  f.parameters.address_values = j.at("address_values").get<std::size_t>();
-  f.parameters.locations = j.at("locations").get<std::size_t>();
-  f.parameters.radius = j.at("radius").get<std::size_t>();
-  f.parameters.learning_rate = j.at("learning_rate").get<double>();
-  f.parameters.seed = j.at("seed").get<std::uint64_t>();
-  f.sequence = j.at("sequence").get<bool>();
-  f.rows = j.at("rows").get<std::vector<std::vector<double>>>();
-  return f;
+  return {cairn::ArithmeticSequenceMemory(std::move(memory), std::move(views), std::move(ends)), sequence};
 }
 
-cairn::ArithmeticSparseDistributedMemory rebuild(const ArithmeticFile& f) {
-  cairn::ArithmeticSparseDistributedMemory memory(f.parameters);
-  for (std::size_t t = 0; t < f.rows.size(); ++t) {
-    if (f.sequence) {
-      if (t + 1 < f.rows.size()) memory.write(f.rows[t], f.rows[t + 1]);
-    } else {
-      memory.write(f.rows[t], f.rows[t]);
-    }
-  }
-  return memory;
-}
+std::vector<double> as_doubles(const std::vector<int>& v) { return {v.begin(), v.end()}; }
 
 // ---- store -------------------------------------------------------------------------------------------------
 
@@ -235,26 +219,41 @@ void run_store(const StoreOptions& o) {
   encoding.bits_per_value = o.bits_per_value;
   encoding.columns = table.cols;
   if (o.encoding == "arithmetic") {
-    json j{{"format", arithmetic_format}, {"address_values", table.cols}, {"locations", o.locations},
-           {"radius", o.radius},          {"learning_rate", o.rate},      {"seed", o.seed},
-           {"sequence", o.sequence},      {"rows", json::array()}};
-    ArithmeticFile f;
-    f.parameters.address_values = table.cols;
-    f.parameters.locations = o.locations;
-    f.parameters.radius = o.radius;
-    f.parameters.learning_rate = o.rate;
-    f.parameters.seed = o.seed;
-    f.sequence = o.sequence;
-    for (std::size_t r = 0; r < table.rows; ++r) f.rows.push_back(table_row(table, r));
-    j["rows"] = f.rows;
-    const auto memory = rebuild(f);  // validates every row and parameter before anything is written
-    auto out = cairn::cli::open_output(o.output);
-    out << j.dump() << '\n';
+    cairn::ArithmeticSdmParameters p;
+    p.address_values = table.cols;
+    p.locations = o.locations;
+    p.radius = o.radius;
+    p.learning_rate = o.rate;
+    p.seed = o.seed;
+    std::vector<std::vector<double>> rows;
+    for (std::size_t r = 0; r < table.rows; ++r) rows.push_back(table_row(table, r));
+    json metadata{{"encoding", "arithmetic"}, {"columns", table.cols}, {"sequence", o.sequence}};
+    double active = 0;
+    std::uint64_t writes = 0;
+    if (o.sequence) {
+      cairn::ArithmeticSequenceMemory route(p);
+      route.store(rows);  // validates every row before anything is written
+      for (const auto& row : rows) active += static_cast<double>(route.memory().activate(row).size());
+      metadata["views"] = route.views();
+      metadata["ends"] = route.ends();
+      writes = route.memory().writes();
+      cairn::save_arithmetic_sdm(o.output, route.memory(), metadata.dump());
+    } else {
+      cairn::ArithmeticSparseDistributedMemory memory(p);
+      Progress progress(rows.size());
+      for (std::size_t r = 0; r < rows.size(); ++r) {
+        active += static_cast<double>(memory.write(rows[r], rows[r]).size());
+        progress.step(r + 1);
+      }
+      writes = memory.writes();
+      cairn::save_arithmetic_sdm(o.output, memory, metadata.dump());
+    }
     cairn::cli::print_json({{"rows", table.rows},
                             {"values", table.cols},
                             {"locations", o.locations},
                             {"radius", o.radius},
-                            {"writes", memory.writes()},
+                            {"writes", writes},
+                            {"mean_active", active / static_cast<double>(rows.size())},
                             {"output", o.output}});
     return;
   }
@@ -310,25 +309,27 @@ void run_recall(const RecallOptions& o) {
   std::size_t not_converged = 0;
   if (is_arithmetic_file(o.memory)) {
     const auto f = load_arithmetic(o.memory);
-    const auto memory = rebuild(f);
+    const auto& memory = f.route.memory();
+    std::size_t reads = 0;
     for (std::size_t r = 0; r < cues.rows; ++r) {
-      std::vector<double> x = table_row(cues, r);
-      std::size_t steps = 0;
-      bool fixed = false;
-      while (steps < o.iterate) {
-        const auto read = memory.read(x);
-        ++steps;
+      const std::vector<double> cue = table_row(cues, r);
+      if (f.sequence) {  // a route: each cue's successor (one read; a successor is not a fixed point)
+        const auto read = memory.read(cue);
+        ++reads;
         active_total += static_cast<double>(read.active);
         min_active = std::min(min_active, read.active);
-        std::vector<double> next(read.values.begin(), read.values.end());
-        fixed = next == x;
-        x = next;
-        if (fixed || f.sequence) break;
+        ++not_converged;
+        rows.push_back(as_doubles(read.values));
+        continue;
       }
-      if (!fixed) ++not_converged;
-      rows.push_back(x);
+      const auto result = memory.recall(cue, {.max_steps = o.iterate});
+      reads += result.steps;
+      active_total += result.mean_active * static_cast<double>(result.steps);
+      min_active = std::min(min_active, result.min_active);
+      if (!result.converged()) ++not_converged;
+      rows.push_back(as_doubles(result.values));
     }
-    active_total /= static_cast<double>(cues.rows);
+    active_total /= static_cast<double>(reads);
   } else {
     const auto info = cairn::read_sdm_info(o.memory);
     const Encoding encoding = encoding_of(info);
@@ -391,13 +392,42 @@ std::string stop_name(cairn::FollowStop stop) {
   return "unknown";
 }
 
+// The followed route as JSON (and its views as CSV when asked): FollowResult or ArithmeticFollowResult.
+template <class Result>
+void print_path(const Result& result, const std::vector<std::vector<double>>& rows, const std::string& output) {
+  json path = json::array();
+  for (std::size_t s = 0; s < result.views.size(); ++s) {
+    path.push_back(
+        {{"step", s},
+         {"matched_view",
+          result.matched[s] == std::numeric_limits<std::size_t>::max() ? json(nullptr) : json(result.matched[s])},
+         {"distance", result.distance[s]},
+         {"active", result.active[s]}});
+  }
+  if (!output.empty()) write_rows(output, rows);
+  cairn::cli::print_json({{"steps", result.steps()}, {"stop", stop_name(result.stop)}, {"path", path}});
+}
+
 void run_follow(const FollowCliOptions& o) {
   if (o.memory.empty() || o.cue.empty()) {
     cairn::throw_invalid_input("cairn sdm follow", "--memory and --cue", "are required");
   }
   if (is_arithmetic_file(o.memory)) {
-    cairn::throw_invalid_input("cairn sdm follow", "--memory", "\"" + o.memory + "\"",
-                               "holds an arithmetic memory: follow needs a bit-encoded --sequence memory");
+    const auto f = load_arithmetic(o.memory);
+    if (!f.sequence) {
+      cairn::throw_invalid_input("cairn sdm follow", "--memory", "\"" + o.memory + "\"",
+                                 "was not stored with --sequence");
+    }
+    const auto cue = read_rows(o.cue);
+    if (cue.cols != f.route.values()) {
+      cairn::throw_invalid_input("cairn sdm", cue.source + " columns", cue.cols,
+                                 "must equal the memory's " + std::to_string(f.route.values()) + " columns");
+    }
+    const auto result = f.route.follow(table_row(cue, 0), {.max_steps = o.max_steps, .lost_distance = o.lost_distance});
+    std::vector<std::vector<double>> rows;
+    for (const auto& v : result.views) rows.push_back(as_doubles(v));
+    print_path(result, rows, o.output);
+    return;
   }
   const auto info = cairn::read_sdm_info(o.memory);
   if (info.folds == 0) {
@@ -411,19 +441,9 @@ void run_follow(const FollowCliOptions& o) {
     const auto memory = cairn::load_sequence_sdm<Counter>(o.memory);
     const auto result =
         memory.follow(encoding.encode(cue, 0), {.max_steps = o.max_steps, .lost_distance = o.lost_distance});
-    json path = json::array();
     std::vector<std::vector<double>> rows;
-    for (std::size_t s = 0; s < result.views.size(); ++s) {
-      path.push_back(
-          {{"step", s},
-           {"matched_view",
-            result.matched[s] == std::numeric_limits<std::size_t>::max() ? json(nullptr) : json(result.matched[s])},
-           {"distance", result.distance[s]},
-           {"active", result.active[s]}});
-      rows.push_back(encoding.decode(result.views[s]));
-    }
-    if (!o.output.empty()) write_rows(o.output, rows);
-    cairn::cli::print_json({{"steps", result.steps()}, {"stop", stop_name(result.stop)}, {"path", path}});
+    for (const auto& v : result.views) rows.push_back(encoding.decode(v));
+    print_path(result, rows, o.output);
   });
 }
 
@@ -433,14 +453,18 @@ void run_info(const std::string& path) {
   if (path.empty()) cairn::throw_invalid_input("cairn sdm info", "--memory", "is required");
   if (is_arithmetic_file(path)) {
     const auto f = load_arithmetic(path);
-    const auto memory = rebuild(f);
-    cairn::cli::print_json({{"encoding", "arithmetic"},
-                            {"address_values", f.parameters.address_values},
-                            {"locations", f.parameters.locations},
-                            {"radius", f.parameters.radius},
-                            {"learning_rate", f.parameters.learning_rate},
+    const auto& p = f.route.memory().parameters();
+    cairn::cli::print_json({{"format_version", cairn::arithmetic_sdm_format_version},
+                            {"encoding", "arithmetic"},
+                            {"address_values", p.address_values},
+                            {"data_values", p.data_values},
+                            {"locations", p.locations},
+                            {"radius", p.radius},
+                            {"learning_rate", p.learning_rate},
+                            {"seed", p.seed},
                             {"sequence", f.sequence},
-                            {"items_stored", memory.writes()},
+                            {"items_stored", f.sequence ? f.route.views().size() : f.route.memory().writes()},
+                            {"writes", f.route.memory().writes()},
                             {"saturated_counters", 0}});
     return;
   }

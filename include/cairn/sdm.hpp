@@ -4,6 +4,7 @@
 
 #include "cairn/sdm/arithmetic_memory.hpp"
 #include "cairn/sdm/arithmetic_persistence.hpp"
+#include "cairn/sdm/arithmetic_sequence.hpp"
 #include "cairn/sdm/bits.hpp"
 #include "cairn/sdm/encoders.hpp"
 #include "cairn/sdm/memory.hpp"

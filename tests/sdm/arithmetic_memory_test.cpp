@@ -2,6 +2,7 @@
 // and the learning-rate update against hand calculation, reads against a brute-force mean, store/recall of items
 // from noisy cues, determinism across seeds and thread counts, and the bad-input messages.
 #include <cairn/sdm/arithmetic_memory.hpp>
+#include <cairn/sdm/arithmetic_sequence.hpp>
 
 #include <cmath>
 #include <cstdint>
@@ -272,4 +273,91 @@ TEST_CASE("arithmetic sdm: bad input", "[sdm][arithmetic][errors]") {
       }) ==
       "cairn::ArithmeticSparseDistributedMemory::from_addresses: addresses[1].size() = 1: must equal "
       "address_values = 2");
+}
+
+// Four hard locations placed by hand (n = 2), radius 10, learning rate 1 (a write leaves the datum):
+//   h0 = (0, 0), h1 = (10, 0), h2 = (100, 100), h3 = (20, 0).
+// Writing x = (10, 0) at itself activates h0 (L1 10), h1 (0) and h3 (10); writing y = (100, 100) activates h2.
+TEST_CASE("arithmetic sdm: iterated recall against a hand-worked memory", "[sdm][arithmetic]") {
+  const std::vector<std::vector<int>> places{{0, 0}, {10, 0}, {100, 100}, {20, 0}};
+  Memory memory =
+      Memory::from_addresses({.address_values = 2, .locations = 0, .radius = 10, .learning_rate = 1.0}, places);
+  memory.write(std::vector<int>{10, 0}, std::vector<int>{10, 0});
+  memory.write(std::vector<int>{100, 100}, std::vector<int>{100, 100});
+  SECTION("a fixed point after two reads") {
+    // read (0, 0): h0, h1 active (h3 at 20), both hold (10, 0) -> (10, 0); read (10, 0): h0, h1, h3 -> (10, 0).
+    const auto r = memory.recall(std::vector<int>{0, 0});
+    CHECK(r.stop == cairn::RecallStop::fixed_point);
+    CHECK(r.converged());
+    CHECK(r.steps == 2);
+    CHECK(r.values == std::vector<int>{10, 0});
+    CHECK(r.min_active == 2);
+    CHECK(r.mean_active == Approx(2.5));
+  }
+  SECTION("the step limit") {
+    const auto r = memory.recall(std::vector<int>{0, 0}, {.max_steps = 1});
+    CHECK(r.stop == cairn::RecallStop::step_limit);
+    CHECK(!r.converged());
+    CHECK(r.steps == 1);
+    CHECK(r.values == std::vector<int>{10, 0});
+  }
+  SECTION("no written location near the cue") {
+    // (50, 50) is at L1 >= 90 from every location: nothing active, the read is all 0
+    const auto far = memory.recall(std::vector<int>{50, 50});
+    CHECK(far.stop == cairn::RecallStop::no_active);
+    CHECK(far.steps == 1);
+    CHECK(far.min_active == 0);
+    CHECK(far.values == std::vector<int>{0, 0});
+  }
+  SECTION("a 2-cycle") {
+    // h0 = (0, 0) holds (30, 0) and h1 = (30, 0) holds (0, 0), radius 5: reads alternate between the two.
+    Memory swap = Memory::from_addresses({.address_values = 2, .locations = 0, .radius = 5, .learning_rate = 1.0},
+                                         std::vector<std::vector<int>>{{0, 0}, {30, 0}});
+    swap.write(std::vector<int>{0, 0}, std::vector<int>{30, 0});
+    swap.write(std::vector<int>{30, 0}, std::vector<int>{0, 0});
+    const auto r = swap.recall(std::vector<int>{0, 0});
+    CHECK(r.stop == cairn::RecallStop::cycle);
+    CHECK(r.cycle_length == 2);
+    CHECK(r.steps == 2);
+    CHECK(r.values == std::vector<int>{0, 0});
+  }
+  SECTION("bad input") {
+    CHECK_THROWS_WITH(memory.recall(std::vector<int>{0, 0}, {.max_steps = 0}),
+                      Catch::Contains("options.max_steps = 0: must be >= 1"));
+    CHECK_THROWS_WITH(memory.recall(std::vector<int>{0}), Catch::Contains("address.size()"));
+    const Memory hetero({.address_values = 2, .data_values = 3, .locations = 10, .radius = 10});
+    CHECK_THROWS_WITH(hetero.recall(std::vector<int>{0, 0}), Catch::Contains("data_values = 3: must equal"));
+  }
+}
+
+// A route of three views placed as hard locations (radius 4, learning rate 1): A = (0, 0) -> B = (40, 0) -> C =
+// (80, 0); each write activates only the location at its address, so read(A) = B and read(B) = C exactly.
+TEST_CASE("arithmetic sdm: a stored route is followed to its end, and a far cue is lost", "[sdm][arithmetic]") {
+  const std::vector<std::vector<int>> route{{0, 0}, {40, 0}, {80, 0}};
+  Memory memory = Memory::from_addresses({.address_values = 2, .locations = 0, .radius = 4, .learning_rate = 1.0},
+                                         std::vector<std::vector<int>>{{0, 0}, {40, 0}, {80, 0}, {200, 200}});
+  cairn::ArithmeticSequenceMemory sequence(std::move(memory), {}, {});
+  sequence.store(route);
+  CHECK(sequence.views().size() == 3);
+  CHECK(sequence.memory().writes() == 2);
+  CHECK(sequence.ends()[2] == 1);
+  const auto r = sequence.follow(std::vector<int>{2, 1});  // L1 3 from A: activates h0
+  CHECK(r.stop == cairn::FollowStop::end_of_sequence);
+  CHECK(r.steps() == 2);
+  CHECK(r.matched == std::vector<std::size_t>{0, 1, 2});
+  CHECK(r.distance == std::vector<std::size_t>{3, 0, 0});
+  CHECK(r.views[1] == std::vector<int>{40, 0});
+  CHECK(r.views[2] == std::vector<int>{80, 0});
+  // the default lost distance is 255·2/6 = 85: (40, 40) is 40 from B (matched), but activates no location
+  const auto lost = sequence.follow(std::vector<int>{40, 40});
+  CHECK(lost.stop == cairn::FollowStop::no_active);
+  CHECK(lost.matched == std::vector<std::size_t>{1});
+  CHECK(lost.steps() == 0);
+  // (0, 200) is 200 from A, beyond 85: lost at once
+  const auto far = sequence.follow(std::vector<int>{0, 200});
+  CHECK(far.stop == cairn::FollowStop::too_far);
+  CHECK(far.steps() == 0);
+  CHECK(sequence.follow(std::vector<int>{0, 0}, {.max_steps = 1}).stop == cairn::FollowStop::step_limit);
+  CHECK_THROWS_WITH(cairn::ArithmeticSequenceMemory({.address_values = 2, .data_values = 3, .locations = 5}),
+                    Catch::Contains("parameters.data_values = 3"));
 }

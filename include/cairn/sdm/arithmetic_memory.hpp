@@ -42,6 +42,18 @@ struct ArithmeticSdmRead {
   std::size_t written = 0;    ///< of those, the ones written at least once (the mean is over these)
 };
 
+/// An iterated read x_{s+1} = read(x_s).values of the arithmetic memory, from the cue x_0 (RecallStop as for the
+/// binary memory; no_active: an address activated no location that was ever written).
+struct ArithmeticRecallResult {
+  std::vector<int> values;  ///< the last read's values (all 0 when it stopped at no_active)
+  std::size_t steps = 0;    ///< reads made
+  RecallStop stop = RecallStop::step_limit;
+  std::size_t cycle_length = 0;  ///< for RecallStop::cycle: the period
+  std::size_t min_active = 0;    ///< fewest active locations over the reads
+  double mean_active = 0;        ///< mean active locations over the reads
+  [[nodiscard]] bool converged() const noexcept { return stop == RecallStop::fixed_point; }
+};
+
 namespace detail {
 
 struct ArithmeticSdmAccess;
@@ -273,6 +285,55 @@ class ArithmeticSparseDistributedMemory {
           }
         },
         threads.count);
+    return out;
+  }
+
+  /// Auto-associative recall: x_{s+1} = read(x_s).values from x_0 = cue (rounded to bytes), until a fixed point
+  /// (x_{s+1} = x_s), a cycle (x_{s+1} equals an earlier x), an address that activates no written location, or
+  /// max_steps reads. Needs data_values = address_values. Cost: up to max_steps reads. Throws
+  /// cairn::invalid_input when data_values ≠ address_values, max_steps = 0, or for a cue as activate().
+  template <std::ranges::sized_range R>
+  [[nodiscard]] ArithmeticRecallResult recall(const R& cue, const RecallOptions& options = {},
+                                              Threads threads = {}) const {
+    constexpr const char* fn = "cairn::ArithmeticSparseDistributedMemory::recall";
+    if (parameters_.data_values != parameters_.address_values) {
+      detail::throw_invalid(
+          fn, "data_values", parameters_.data_values,
+          "must equal address_values = " + std::to_string(parameters_.address_values) + " for iterated reads");
+    }
+    if (options.max_steps == 0) detail::throw_invalid(fn, "options.max_steps", options.max_steps, "must be >= 1");
+    const std::vector<std::uint8_t> a = checked_address(fn, cue);
+    std::vector<int> x(a.begin(), a.end());
+    std::vector<std::vector<int>> history{x};
+    ArithmeticRecallResult out;
+    out.min_active = std::numeric_limits<std::size_t>::max();
+    double active_total = 0;
+    for (std::size_t s = 0; s < options.max_steps; ++s) {
+      const std::vector<std::uint8_t> bytes(x.begin(), x.end());
+      const ArithmeticSdmRead r = read(activate_bytes(bytes, threads), threads);
+      ++out.steps;
+      out.min_active = std::min(out.min_active, r.active);
+      active_total += static_cast<double>(r.active);
+      out.values = r.values;
+      if (r.written == 0) {
+        out.stop = RecallStop::no_active;
+        break;
+      }
+      if (r.values == x) {
+        out.stop = RecallStop::fixed_point;
+        break;
+      }
+      const auto seen = std::find(history.begin(), history.end(), r.values);
+      if (seen != history.end()) {
+        out.stop = RecallStop::cycle;
+        out.cycle_length = static_cast<std::size_t>(history.end() - seen);
+        break;
+      }
+      history.push_back(r.values);
+      x = r.values;
+      out.stop = RecallStop::step_limit;
+    }
+    out.mean_active = active_total / static_cast<double>(out.steps);
     return out;
   }
 

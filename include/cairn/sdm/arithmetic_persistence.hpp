@@ -25,15 +25,14 @@ inline constexpr std::uint32_t arithmetic_sdm_format_version = 1;
 
 namespace detail {
 
-inline constexpr std::array<char, 8> arithmetic_sdm_magic{'C', 'A', 'I', 'R', 'N', 'A', 'S', 'D'};
-
 struct ArithmeticSdmAccess {
   static void save(std::ostream& out, const ArithmeticSparseDistributedMemory& m, std::string_view metadata) {
     const ArithmeticSdmParameters& p = m.parameters_;
+    if (metadata.size() > sdm_max_metadata) {
+      throw_invalid("cairn::save_arithmetic_sdm", "metadata.size()", metadata.size(), "must be < 2^24 bytes");
+    }
     unsigned char h[sdm_header_bytes] = {};
-    std::copy(arithmetic_sdm_magic.begin(), arithmetic_sdm_magic.end(), reinterpret_cast<char*>(h));
-    put_le(h + 8, arithmetic_sdm_format_version);
-    put_le(h + 12, sdm_byte_order_mark);
+    begin_sdm_header(h, arithmetic_sdm_magic, arithmetic_sdm_format_version);
     put_le(h + 16, static_cast<std::uint64_t>(p.address_values));
     put_le(h + 24, static_cast<std::uint64_t>(p.data_values));
     put_le(h + 32, static_cast<std::uint64_t>(p.locations));
@@ -42,9 +41,7 @@ struct ArithmeticSdmAccess {
     put_le(h + 56, p.seed);
     put_le(h + 64, m.writes_);
     put_le(h + 72, static_cast<std::uint64_t>(metadata.size()));
-    Crc32 crc;
-    crc.update(h, 120);
-    put_le(h + 120, crc.value());
+    seal_sdm_header(h);
     SdmWriter writer(out);
     writer.write(h, sdm_header_bytes);
     writer.section(reinterpret_cast<const unsigned char*>(metadata.data()), metadata.size());
@@ -60,30 +57,15 @@ struct ArithmeticSdmAccess {
     SdmReader reader(in, fn);
     unsigned char h[sdm_header_bytes];
     reader.read(h, sdm_header_bytes, "header");
-    if (std::equal(sdm_magic.begin(), sdm_magic.end(), reinterpret_cast<const char*>(h))) {
+    if (has_sdm_magic(h, sdm_magic)) {
       throw_invalid(fn, "stream", "holds a binary SDM (magic \"CAIRNSDM\"): use load_sdm");
     }
-    if (!std::equal(arithmetic_sdm_magic.begin(), arithmetic_sdm_magic.end(), reinterpret_cast<const char*>(h))) {
+    if (!has_sdm_magic(h, arithmetic_sdm_magic)) {
       throw_invalid(fn, "stream", "not a cairn arithmetic SDM file (the first 8 bytes are not \"CAIRNASD\")");
     }
-    Crc32 crc;
-    crc.update(h, 120);
-    if (get_le<std::uint32_t>(h + 120) != crc.value()) {
-      throw_invalid(fn, "stream", "corrupted: the header fails its CRC-32 check");
-    }
-    if (get_le<std::uint32_t>(h + 124) != 0) throw_invalid(fn, "stream", "corrupted: header bytes 124-127 are not 0");
-    const auto version = get_le<std::uint32_t>(h + 8);
-    if (version != arithmetic_sdm_format_version) {
-      throw_invalid(fn, "format version", version,
-                    "this cairn reads version " + std::to_string(arithmetic_sdm_format_version));
-    }
-    if (get_le<std::uint32_t>(h + 12) != sdm_byte_order_mark) {
-      throw_invalid(fn, "stream", "byte-order mark is not 0x01020304 read little-endian (a foreign writer)");
-    }
+    check_sdm_header(fn, h, arithmetic_sdm_format_version);
     auto bounded = [&](std::size_t offset, const char* what, std::uint64_t limit) {
-      const auto v = get_le<std::uint64_t>(h + offset);
-      if (v > limit) throw_invalid(fn, what, v, "is out of range for this format");
-      return static_cast<std::size_t>(v);
+      return bounded_sdm_field(fn, h, offset, what, limit);
     };
     ArithmeticSdmParameters p;
     p.address_values = bounded(16, "address_values", sdm_max_bits);
@@ -138,6 +120,35 @@ inline void save_arithmetic_sdm(const std::string& path, const ArithmeticSparseD
 /// truncated, corrupted, of another format version, or whose parameters the memory rejects.
 inline ArithmeticSparseDistributedMemory load_arithmetic_sdm(std::istream& in, std::string* metadata = nullptr) {
   return detail::ArithmeticSdmAccess::load(in, metadata);
+}
+
+/// What a cairn SDM file holds, from its first 8 bytes (its magic).
+enum class SdmFileKind : int {
+  binary = 0,      ///< "CAIRNSDM": a SparseDistributedMemory or SequenceMemory (load_sdm, load_sequence_sdm)
+  arithmetic = 1,  ///< "CAIRNASD": an ArithmeticSparseDistributedMemory (load_arithmetic_sdm)
+  unknown = 2,     ///< anything else, or shorter than 8 bytes
+};
+
+/// The kind of the file `in` holds, read from its first 8 bytes; the stream is left where it was (seekable
+/// streams) or 8 bytes on. Nothing is validated beyond the magic: loading checks the rest. Thread safety: uses `in`.
+inline SdmFileKind sdm_file_kind(std::istream& in) {
+  unsigned char magic[8] = {};
+  const auto start = in.tellg();
+  in.read(reinterpret_cast<char*>(magic), 8);
+  const bool whole = in.gcount() == 8;
+  in.clear();
+  if (start != std::istream::pos_type(-1)) in.seekg(start);
+  if (!whole) return SdmFileKind::unknown;
+  if (detail::has_sdm_magic(magic, detail::sdm_magic)) return SdmFileKind::binary;
+  if (detail::has_sdm_magic(magic, detail::arithmetic_sdm_magic)) return SdmFileKind::arithmetic;
+  return SdmFileKind::unknown;
+}
+
+/// As sdm_file_kind(stream), of the file `path`. Throws cairn::invalid_input when it cannot be opened.
+inline SdmFileKind sdm_file_kind(const std::string& path) {
+  std::ifstream in;
+  detail::open_for_read(in, path, "cairn::sdm_file_kind");
+  return sdm_file_kind(in);
 }
 
 inline ArithmeticSparseDistributedMemory load_arithmetic_sdm(const std::string& path, std::string* metadata = nullptr) {

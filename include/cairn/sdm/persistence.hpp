@@ -67,6 +67,7 @@ inline constexpr std::uint32_t sdm_format_version = 1;
 namespace detail {
 
 inline constexpr std::array<char, 8> sdm_magic{'C', 'A', 'I', 'R', 'N', 'S', 'D', 'M'};
+inline constexpr std::array<char, 8> arithmetic_sdm_magic{'C', 'A', 'I', 'R', 'N', 'A', 'S', 'D'};  // (its own header)
 inline constexpr std::size_t sdm_header_bytes = 128;
 inline constexpr std::uint32_t sdm_byte_order_mark = 0x01020304U;
 // Sanity bounds checked before anything is allocated (a header passes its CRC, but may come from a newer writer).
@@ -189,27 +190,65 @@ class SdmReader {
   std::size_t offset_ = 0;
 };
 
-inline SdmFileInfo read_sdm_header(SdmReader& reader) {
-  const std::string_view fn = reader.function();
-  unsigned char h[sdm_header_bytes];
-  reader.read(h, sdm_header_bytes, "header");
-  if (!std::equal(sdm_magic.begin(), sdm_magic.end(), reinterpret_cast<const char*>(h))) {
-    throw_invalid(fn, "stream", "not a cairn SDM file (the first 8 bytes are not \"CAIRNSDM\")");
-  }
+/// The start of a header every cairn SDM file shares: the 8-byte magic, the format version at byte 8 and the
+/// byte-order mark at byte 12 (the caller fills bytes 16-119).
+inline void begin_sdm_header(unsigned char* h, const std::array<char, 8>& magic, std::uint32_t version) noexcept {
+  std::copy(magic.begin(), magic.end(), reinterpret_cast<char*>(h));
+  put_le(h + 8, version);
+  put_le(h + 12, sdm_byte_order_mark);
+}
+
+/// The end of the header: the CRC-32 of bytes 0-119 at byte 120 (bytes 124-127 stay 0).
+inline void seal_sdm_header(unsigned char* h) noexcept {
+  Crc32 crc;
+  crc.update(h, 120);
+  put_le(h + 120, crc.value());
+}
+
+/// Checks, in a header read into h, what begin/seal_sdm_header wrote besides the magic (which the caller checks
+/// first, to name a foreign file): the CRC-32, zero bytes 124-127, `version` and the byte-order mark. Throws
+/// cairn::invalid_input naming `fn`.
+inline void check_sdm_header(std::string_view fn, const unsigned char* h, std::uint32_t version) {
   Crc32 crc;
   crc.update(h, 120);
   if (get_le<std::uint32_t>(h + 120) != crc.value()) {
     throw_invalid(fn, "stream", "corrupted: the header fails its CRC-32 check");
   }
   if (get_le<std::uint32_t>(h + 124) != 0) throw_invalid(fn, "stream", "corrupted: header bytes 124-127 are not 0");
-  SdmFileInfo info;
-  info.version = get_le<std::uint32_t>(h + 8);
-  if (info.version != sdm_format_version) {
-    throw_invalid(fn, "format version", info.version, "this cairn reads version " + std::to_string(sdm_format_version));
+  const auto found = get_le<std::uint32_t>(h + 8);
+  if (found != version) {
+    throw_invalid(fn, "format version", found, "this cairn reads version " + std::to_string(version));
   }
   if (get_le<std::uint32_t>(h + 12) != sdm_byte_order_mark) {
     throw_invalid(fn, "stream", "byte-order mark is not 0x01020304 read little-endian (a foreign writer)");
   }
+}
+
+inline bool has_sdm_magic(const unsigned char* h, const std::array<char, 8>& magic) noexcept {
+  return std::equal(magic.begin(), magic.end(), reinterpret_cast<const char*>(h));
+}
+
+/// The 64-bit header field at `offset`; throws cairn::invalid_input (naming `what`) when it exceeds `limit`.
+inline std::size_t bounded_sdm_field(std::string_view fn, const unsigned char* h, std::size_t offset, const char* what,
+                                     std::uint64_t limit) {
+  const auto v = get_le<std::uint64_t>(h + offset);
+  if (v > limit) throw_invalid(fn, what, v, "is out of range for this format");
+  return static_cast<std::size_t>(v);
+}
+
+inline SdmFileInfo read_sdm_header(SdmReader& reader) {
+  const std::string_view fn = reader.function();
+  unsigned char h[sdm_header_bytes];
+  reader.read(h, sdm_header_bytes, "header");
+  if (has_sdm_magic(h, arithmetic_sdm_magic)) {
+    throw_invalid(fn, "stream", "holds an arithmetic SDM (magic \"CAIRNASD\"): use load_arithmetic_sdm");
+  }
+  if (!has_sdm_magic(h, sdm_magic)) {
+    throw_invalid(fn, "stream", "not a cairn SDM file (the first 8 bytes are not \"CAIRNSDM\")");
+  }
+  check_sdm_header(fn, h, sdm_format_version);
+  SdmFileInfo info;
+  info.version = sdm_format_version;
   const auto counter = get_le<std::uint32_t>(h + 16);
   if (counter < 1 || counter > 4) throw_invalid(fn, "counter type", counter, "must be 1 (int8) … 4 (float)");
   info.counter_type = static_cast<SdmCounterType>(counter);
@@ -217,9 +256,7 @@ inline SdmFileInfo read_sdm_header(SdmReader& reader) {
   if (activation > 2) throw_invalid(fn, "activation", activation, "must be 0, 1 or 2");
   info.parameters.activation = static_cast<SdmActivation>(activation);
   auto bounded = [&](std::size_t offset, const char* what, std::uint64_t limit) {
-    const auto v = get_le<std::uint64_t>(h + offset);
-    if (v > limit) throw_invalid(fn, what, v, "is out of range for this format");
-    return static_cast<std::size_t>(v);
+    return bounded_sdm_field(fn, h, offset, what, limit);
   };
   info.parameters.address_bits = bounded(24, "address_bits", sdm_max_bits);
   info.parameters.data_bits = bounded(32, "data_bits", sdm_max_bits);
@@ -247,9 +284,7 @@ struct SdmAccess {
     }
     const SdmParameters& p = m.parameters_;
     unsigned char h[sdm_header_bytes] = {};
-    std::copy(sdm_magic.begin(), sdm_magic.end(), reinterpret_cast<char*>(h));
-    put_le(h + 8, sdm_format_version);
-    put_le(h + 12, sdm_byte_order_mark);
+    begin_sdm_header(h, sdm_magic, sdm_format_version);
     put_le(h + 16, static_cast<std::uint32_t>(sdm_counter_type<Counter>()));
     put_le(h + 20, static_cast<std::uint32_t>(p.activation));
     put_le(h + 24, static_cast<std::uint64_t>(p.address_bits));
@@ -264,9 +299,7 @@ struct SdmAccess {
     put_le(h + 96, folds);
     put_le(h + 104, static_cast<std::uint64_t>(views.size()));
     put_le(h + 112, static_cast<std::uint64_t>(metadata.size()));
-    Crc32 crc;
-    crc.update(h, 120);
-    put_le(h + 120, crc.value());
+    seal_sdm_header(h);
     SdmWriter writer(out);
     writer.write(h, sdm_header_bytes);
     writer.section(reinterpret_cast<const unsigned char*>(metadata.data()), metadata.size());
