@@ -134,3 +134,28 @@ TEST_CASE("arithmetic sdm persistence: foreign files", "[sdm][arithmetic][persis
   CHECK(invalid_input_message([&] { (void)loaded(bytes); }) ==
         "cairn::load_arithmetic_sdm: format version = 2: this cairn reads version 1");
 }
+
+TEST_CASE("sdm persistence: the file kind from the magic, and each loader names the other kind",
+          "[sdm][arithmetic][persistence]") {
+  using cairn::testing::invalid_input_message;
+  cairn::SparseDistributedMemory<> binary({.address_bits = 64, .locations = 10, .radius = 20});
+  std::ostringstream b(std::ios::binary);
+  cairn::save_sdm(b, binary);
+  const std::string arithmetic = saved(small_memory());
+  std::istringstream bin(b.str(), std::ios::binary);
+  CHECK(cairn::sdm_file_kind(bin) == cairn::SdmFileKind::binary);
+  CHECK(bin.tellg() == 0);  // left where it was: the loader reads the whole file next
+  CHECK(cairn::load_sdm(bin).locations() == 10);
+  std::istringstream ari(arithmetic, std::ios::binary);
+  CHECK(cairn::sdm_file_kind(ari) == cairn::SdmFileKind::arithmetic);
+  CHECK(cairn::load_arithmetic_sdm(ari).locations() == 40);
+  std::istringstream shorter("CAIRNAS", std::ios::binary);
+  CHECK(cairn::sdm_file_kind(shorter) == cairn::SdmFileKind::unknown);
+  std::istringstream other(std::string(64, 'x'), std::ios::binary);
+  CHECK(cairn::sdm_file_kind(other) == cairn::SdmFileKind::unknown);
+  std::istringstream ari2(arithmetic, std::ios::binary);
+  CHECK(invalid_input_message([&] { (void)cairn::load_sdm(ari2); }) ==
+        "cairn::load_sdm: stream: holds an arithmetic SDM (magic \"CAIRNASD\"): use load_arithmetic_sdm");
+  CHECK(invalid_input_message([] { (void)cairn::sdm_file_kind(std::string("/nonexistent/x.sdm")); }) ==
+        "cairn::sdm_file_kind: path = /nonexistent/x.sdm: cannot be opened for reading");
+}

@@ -13,6 +13,7 @@
 #include <ranges>
 #include <span>
 #include <string>
+#include <tuple>
 #include <type_traits>
 #include <vector>
 
@@ -303,37 +304,15 @@ class ArithmeticSparseDistributedMemory {
     }
     if (options.max_steps == 0) detail::throw_invalid(fn, "options.max_steps", options.max_steps, "must be >= 1");
     const std::vector<std::uint8_t> a = checked_address(fn, cue);
-    std::vector<int> x(a.begin(), a.end());
-    std::vector<std::vector<int>> history{x};
     ArithmeticRecallResult out;
-    out.min_active = std::numeric_limits<std::size_t>::max();
-    double active_total = 0;
-    for (std::size_t s = 0; s < options.max_steps; ++s) {
-      const std::vector<std::uint8_t> bytes(x.begin(), x.end());
-      const ArithmeticSdmRead r = read(activate_bytes(bytes, threads), threads);
-      ++out.steps;
-      out.min_active = std::min(out.min_active, r.active);
-      active_total += static_cast<double>(r.active);
-      out.values = r.values;
-      if (r.written == 0) {
-        out.stop = RecallStop::no_active;
-        break;
-      }
-      if (r.values == x) {
-        out.stop = RecallStop::fixed_point;
-        break;
-      }
-      const auto seen = std::find(history.begin(), history.end(), r.values);
-      if (seen != history.end()) {
-        out.stop = RecallStop::cycle;
-        out.cycle_length = static_cast<std::size_t>(history.end() - seen);
-        break;
-      }
-      history.push_back(r.values);
-      x = r.values;
-      out.stop = RecallStop::step_limit;
-    }
-    out.mean_active = active_total / static_cast<double>(out.steps);
+    out.values = detail::iterate_reads(
+        std::vector<int>(a.begin(), a.end()), options.max_steps,
+        [&](const std::vector<int>& x) {
+          const std::vector<std::uint8_t> bytes(x.begin(), x.end());
+          ArithmeticSdmRead r = read(activate_bytes(bytes, threads), threads);
+          return std::tuple<std::vector<int>, std::size_t, bool>{std::move(r.values), r.active, r.written != 0};
+        },
+        out);
     return out;
   }
 

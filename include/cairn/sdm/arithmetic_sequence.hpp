@@ -117,25 +117,12 @@ class ArithmeticSequenceMemory {
     ArithmeticFollowResult out;
     std::vector<unsigned char> seen(views_.size(), 0);
     auto accept = [&](std::vector<int> v, std::size_t active) {  // false: stop (reason set)
-      const auto [index, distance] = nearest_view(v);
+      const auto nearest = nearest_view(v);
       out.views.push_back(std::move(v));
-      out.matched.push_back(index);
-      out.distance.push_back(distance);
+      out.matched.push_back(nearest.first);
+      out.distance.push_back(nearest.second);
       out.active.push_back(active);
-      if (index == std::numeric_limits<std::size_t>::max() || distance > lost) {
-        out.stop = FollowStop::too_far;
-        return false;
-      }
-      if (seen[index] != 0) {
-        out.stop = FollowStop::cycle;
-        return false;
-      }
-      seen[index] = 1;
-      if (ends_[index] != 0) {
-        out.stop = FollowStop::end_of_sequence;
-        return false;
-      }
-      return true;
+      return detail::follow_continues(nearest, lost, seen, ends_, out.stop);
     };
     std::vector<int> start(c.size());
     for (std::size_t j = 0; j < c.size(); ++j) start[j] = static_cast<int>(std::lround(c[j]));

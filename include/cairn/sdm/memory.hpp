@@ -13,6 +13,7 @@
 #include <new>
 #include <span>
 #include <string>
+#include <tuple>
 #include <type_traits>
 #include <utility>
 #include <vector>
@@ -142,6 +143,45 @@ inline SdmActiveSet concatenate_active_sets(const std::vector<SdmActiveSet>& par
     out.distances.insert(out.distances.end(), p.distances.begin(), p.distances.end());
   }
   return out;
+}
+
+/// The iterated read both memories' recall() runs: x_{s+1} = read(x_s).value from x_0 = cue until a read finds
+/// nothing (no_active), x_{s+1} = x_s (fixed_point), x_{s+1} equals an earlier x (cycle) or max_steps reads.
+/// `read(x)` returns {value, active locations, whether it found data}. Fills every field of `out` (a
+/// RecallResult-like struct) but the last value, which it returns.
+template <class Value, class Read, class Result>
+Value iterate_reads(const Value& cue, std::size_t max_steps, Read&& read, Result& out) {
+  std::vector<Value> history{cue};
+  out.min_active = std::numeric_limits<std::size_t>::max();
+  double active_total = 0;
+  Value x = cue;
+  Value last{};
+  for (std::size_t s = 0; s < max_steps; ++s) {
+    auto [next, active, found] = read(x);
+    ++out.steps;
+    out.min_active = std::min(out.min_active, active);
+    active_total += static_cast<double>(active);
+    last = next;
+    if (!found) {
+      out.stop = RecallStop::no_active;
+      break;
+    }
+    if (next == x) {
+      out.stop = RecallStop::fixed_point;
+      break;
+    }
+    const auto seen = std::find(history.begin(), history.end(), next);
+    if (seen != history.end()) {
+      out.stop = RecallStop::cycle;
+      out.cycle_length = static_cast<std::size_t>(history.end() - seen);
+      break;
+    }
+    history.push_back(next);
+    x = std::move(next);
+    out.stop = RecallStop::step_limit;
+  }
+  out.mean_active = active_total / static_cast<double>(out.steps);
+  return last;
 }
 
 }  // namespace detail
@@ -512,35 +552,13 @@ class SparseDistributedMemory {
     if (options.max_steps == 0) detail::throw_invalid(fn, "options.max_steps", options.max_steps, "must be >= 1");
     check_width(fn, "cue", cue, parameters_.address_bits);
     RecallResult out;
-    std::vector<BitVector> history{cue};
-    out.min_active = std::numeric_limits<std::size_t>::max();
-    double active_total = 0;
-    BitVector x = cue;
-    for (std::size_t s = 0; s < options.max_steps; ++s) {
-      const SdmRead r = read(x, threads);
-      ++out.steps;
-      out.min_active = std::min(out.min_active, r.active);
-      active_total += static_cast<double>(r.active);
-      out.bits = r.bits;
-      if (r.active == 0) {
-        out.stop = RecallStop::no_active;
-        break;
-      }
-      if (r.bits == x) {
-        out.stop = RecallStop::fixed_point;
-        break;
-      }
-      const auto seen = std::find(history.begin(), history.end(), r.bits);
-      if (seen != history.end()) {
-        out.stop = RecallStop::cycle;
-        out.cycle_length = static_cast<std::size_t>(history.end() - seen);
-        break;
-      }
-      history.push_back(r.bits);
-      x = r.bits;
-      out.stop = RecallStop::step_limit;
-    }
-    out.mean_active = active_total / static_cast<double>(out.steps);
+    out.bits = detail::iterate_reads(
+        cue, options.max_steps,
+        [&](const BitVector& x) {
+          SdmRead r = read(x, threads);
+          return std::tuple<BitVector, std::size_t, bool>{std::move(r.bits), r.active, r.active != 0};
+        },
+        out);
     return out;
   }
 

@@ -45,6 +45,32 @@ struct FollowResult {
   [[nodiscard]] std::size_t steps() const noexcept { return views.empty() ? 0 : views.size() - 1; }
 };
 
+namespace detail {
+
+/// follow()'s verdict on a view whose nearest stored view is `nearest` = {index, distance}: false, with `stop`
+/// set, when the view is lost (no stored view, or farther than `lost`), matches a view already matched on this
+/// route (`seen`, updated) or one that ends its sequence (`ends`); true when the route goes on.
+inline bool follow_continues(std::pair<std::size_t, std::size_t> nearest, std::size_t lost,
+                             std::vector<unsigned char>& seen, std::span<const unsigned char> ends, FollowStop& stop) {
+  const auto [index, distance] = nearest;
+  if (index == std::numeric_limits<std::size_t>::max() || distance > lost) {
+    stop = FollowStop::too_far;
+    return false;
+  }
+  if (seen[index] != 0) {
+    stop = FollowStop::cycle;
+    return false;
+  }
+  seen[index] = 1;
+  if (ends[index] != 0) {
+    stop = FollowStop::end_of_sequence;
+    return false;
+  }
+  return true;
+}
+
+}  // namespace detail
+
 /// A k-fold sequence memory (Kanerva 1988, ch. 8): one sparse distributed memory of N-bit addresses and k·N-bit
 /// data, fold j (1 ≤ j ≤ k) in data bits [(j−1)·N, j·N). Storing x_1 … x_T writes x_{t+j} into fold j at address
 /// x_t; predicting after …, h_{t−1}, h_t adds fold j's sums read at h_{t−j+1} over the available j and thresholds
@@ -162,25 +188,12 @@ class SequenceMemory {
     FollowResult out;
     std::vector<unsigned char> seen(views_.size(), 0);
     auto accept = [&](const BitVector& v, std::size_t active) {  // false: stop (reason set)
-      const auto [index, distance] = nearest_view(v);
+      const auto nearest = nearest_view(v);
       out.views.push_back(v);
-      out.matched.push_back(index);
-      out.distance.push_back(distance);
+      out.matched.push_back(nearest.first);
+      out.distance.push_back(nearest.second);
       out.active.push_back(active);
-      if (index == std::numeric_limits<std::size_t>::max() || distance > lost) {
-        out.stop = FollowStop::too_far;
-        return false;
-      }
-      if (seen[index] != 0) {
-        out.stop = FollowStop::cycle;
-        return false;
-      }
-      seen[index] = 1;
-      if (ends_[index] != 0) {
-        out.stop = FollowStop::end_of_sequence;
-        return false;
-      }
-      return true;
+      return detail::follow_continues(nearest, lost, seen, ends_, out.stop);
     };
     if (!accept(cue, 0)) return out;
     for (std::size_t s = 0; s < options.max_steps; ++s) {
