@@ -139,6 +139,49 @@ TEST_CASE("sdm: every Hamming kernel's radius test equals a filter of the portab
   }
 }
 
+TEST_CASE("sdm: every Hamming kernel's many-query radius test equals one query at a time", "[sdm][memory][kernels]") {
+  using cairn::detail::hamming_kernel;
+  cairn::Rng rng(9);
+  for (const std::size_t words : {1U, 3U, 16U, 17U}) {
+    for (const std::size_t count : {5U, 8U, 67U}) {
+      std::vector<std::uint64_t> rows(words * count);
+      for (auto& w : rows) w = rng();
+      for (const std::size_t cues : {1U, 3U, 8U}) {
+        // query c: row c with c + 1 random bits flipped per word (hits at small radii), or a random vector
+        std::vector<std::vector<std::uint64_t>> query(cues, std::vector<std::uint64_t>(words));
+        std::vector<const std::uint64_t*> pointers;
+        for (std::size_t c = 0; c < cues; ++c) {
+          for (std::size_t w = 0; w < words; ++w) {
+            query[c][w] = c % 3 == 2 ? rng() : rows[(c % count) * words + w] ^ (std::uint64_t{1} << (rng() % 64));
+          }
+          pointers.push_back(query[c].data());
+        }
+        const auto radius = static_cast<std::uint32_t>(28 * words);
+        for (const auto k : cairn::detail::all_hamming_kernels) {
+          if (!cairn::detail::hamming_kernel_supported(k)) continue;
+          INFO("kernel " << cairn::detail::hamming_kernel_name(k) << ", words " << words << ", count " << count
+                         << ", cues " << cues);
+          std::vector<std::uint32_t> many_rows(cues * count), many_distances(cues * count);
+          std::vector<std::size_t> hits(cues);
+          cairn::detail::hamming_rows_within_many(k, rows.data(), words, pointers.data(), cues, count, radius,
+                                                  many_rows.data(), many_distances.data(), hits.data());
+          for (std::size_t c = 0; c < cues; ++c) {
+            std::vector<std::uint32_t> one_rows(count), one_distances(count);
+            const std::size_t n =
+                cairn::detail::hamming_rows_within(hamming_kernel::portable, rows.data(), words, pointers[c], count,
+                                                   radius, one_rows.data(), one_distances.data());
+            REQUIRE(hits[c] == n);
+            for (std::size_t h = 0; h < n; ++h) {
+              CHECK(many_rows[c * count + h] == one_rows[h]);
+              CHECK(many_distances[c * count + h] == one_distances[h]);
+            }
+          }
+        }
+      }
+    }
+  }
+}
+
 TEST_CASE("sdm: activate_many equals activate cue by cue, for every instruction set and thread count",
           "[sdm][memory]") {
   static const auto isas = cairn::testing::kernel_isas_under_test("sdm batched activation");
@@ -148,7 +191,7 @@ TEST_CASE("sdm: activate_many equals activate cue by cue, for every instruction 
     const cairn::SparseDistributedMemory<> memory(small(bits, 9000, bits * 45 / 100));
     cairn::Rng rng(21);
     std::vector<cairn::BitVector> cues;
-    for (int c = 0; c < 7; ++c) cues.push_back(cairn::BitVector::random(bits, rng));
+    for (int c = 0; c < 10; ++c) cues.push_back(cairn::BitVector::random(bits, rng));  // two groups of queries
     cues.push_back(memory.address(8999));  // distance 0 to the last location
     for (const int threads : {1, 2}) {
       INFO("bits " << bits << ", threads " << threads);

@@ -376,11 +376,12 @@ class SparseDistributedMemory {
 
   /// The activations of several addresses, result[c] = activate(cues[c]). With the radius rule the addresses are
   /// read once for all the cues: each block of locations (about 64 KiB of addresses, which stays in the core's L2
-  /// cache) is tested against every cue before the next block is read, so B cues cost about one pass of memory
-  /// traffic plus B times the XOR/popcount arithmetic, instead of B passes (see the speed section of
-  /// docs/sdm.md). The other rules activate each cue in turn. Cost: O(M·N/64·B) operations, one pass over the
-  /// M·N/8 bytes of addresses (radius). Throws cairn::invalid_input for a cue of the wrong width.
-  /// Thread safety: as activate(); the results are the same for any thread count.
+  /// cache) is tested against every cue before the next block is read (with VPOPCNTDQ, each 8 locations against 8
+  /// cues at a time while they are in L1), so B cues cost about one pass of memory traffic plus B times the
+  /// XOR/popcount arithmetic, instead of B passes (see the speed section of docs/sdm.md). The other rules activate each
+  /// cue in turn. Cost: O(M·N/64·B) operations, one pass over the M·N/8 bytes of addresses (radius). Throws
+  /// cairn::invalid_input for a cue of the wrong width. Thread safety: as activate(); the results are the same for any
+  /// thread count.
   [[nodiscard]] std::vector<SdmActiveSet> activate_many(std::span<const BitVector> cues, Threads threads = {}) const {
     constexpr const char* fn = "cairn::SparseDistributedMemory::activate_many";
     for (std::size_t c = 0; c < cues.size(); ++c) {
@@ -403,10 +404,25 @@ class SparseDistributedMemory {
         [&](std::size_t b) {
           const std::size_t first = b * detail::sdm_scan_block;
           const std::size_t count = std::min(detail::sdm_scan_block, parameters_.locations - first);
+          std::vector<std::uint32_t> hit_rows(detail::hamming_max_queries * sub);
+          std::vector<std::uint32_t> hit_distances(detail::hamming_max_queries * sub);
           for (std::size_t s = 0; s < count; s += sub) {
             const std::size_t n = std::min(sub, count - s);
-            for (std::size_t c = 0; c < cues.size(); ++c) {
-              scan_radius(kernel, first + s, n, cues[c].words().data(), r, parts[c][b]);
+            const std::uint64_t* rows = addresses_.data() + (first + s) * words_;
+            for (std::size_t c0 = 0; c0 < cues.size(); c0 += detail::hamming_max_queries) {
+              const std::size_t group = std::min(detail::hamming_max_queries, cues.size() - c0);
+              const std::uint64_t* queries[detail::hamming_max_queries];
+              std::size_t hits[detail::hamming_max_queries];
+              for (std::size_t j = 0; j < group; ++j) queries[j] = cues[c0 + j].words().data();
+              detail::hamming_rows_within_many(kernel, rows, words_, queries, group, n, r, hit_rows.data(),
+                                               hit_distances.data(), hits);
+              for (std::size_t j = 0; j < group; ++j) {
+                SdmActiveSet& part = parts[c0 + j][b];
+                for (std::size_t h = 0; h < hits[j]; ++h) {
+                  part.locations.push_back(first + s + hit_rows[j * n + h]);
+                  part.distances.push_back(hit_distances[j * n + h]);
+                }
+              }
             }
           }
         },

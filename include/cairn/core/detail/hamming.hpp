@@ -145,13 +145,15 @@ inline constexpr std::size_t hamming_prefetch_bytes = 16384;
 // other lanes are 0). Words = the row width when known at compile time (16: N = 1000 or 1024, fully unrolled),
 // else 0 and `words` gives it. Prefetches the group 16 KiB ahead (prefetches never fault: reading past the rows is
 // harmless).
-template <std::size_t Words>
+template <std::size_t Words, bool Prefetch = true>
 CAIRN_DETAIL_HAMMING_INLINE __m512i hamming_group8(const std::uint64_t* p, std::size_t words,
                                                    const std::uint64_t* query) noexcept {
   if constexpr (Words != 0) words = Words;
-  const std::uintptr_t ahead = reinterpret_cast<std::uintptr_t>(p) + hamming_prefetch_bytes;  // integer arithmetic:
-  for (std::size_t k = 0; k < words; ++k) {  // the address may lie past the array (no pointer is formed to it)
-    _mm_prefetch(reinterpret_cast<const char*>(ahead + 64 * k), _MM_HINT_T0);
+  if constexpr (Prefetch) {
+    const std::uintptr_t ahead = reinterpret_cast<std::uintptr_t>(p) + hamming_prefetch_bytes;  // integers: the
+    for (std::size_t k = 0; k < words; ++k) {  // address may lie past the array (no pointer is formed to it)
+      _mm_prefetch(reinterpret_cast<const char*>(ahead + 64 * k), _MM_HINT_T0);
+    }
   }
   __m512i v[8];
   for (std::size_t j = 0; j < 8; ++j) v[j] = _mm512_setzero_si512();
@@ -259,6 +261,34 @@ inline std::size_t hamming_within_avx512_vpopcntdq(const std::uint64_t* rows, st
   if (words == 16) return hamming_within_avx512_fixed<16>(rows, words, query, count, radius, hit_rows, hit_distances);
   return hamming_within_avx512_fixed<0>(rows, words, query, count, radius, hit_rows, hit_distances);
 }
+// Several queries per pass: each group of 8 rows is read from memory once (prefetched with the first query) and
+// tested against every query while it is in L1.
+template <std::size_t Words>
+inline void hamming_within_many_avx512_fixed(const std::uint64_t* rows, std::size_t words,
+                                             const std::uint64_t* const* queries, std::size_t cues, std::size_t count,
+                                             std::uint32_t radius, std::uint32_t* hit_rows,
+                                             std::uint32_t* hit_distances, std::size_t* hits) noexcept {
+  const __m512i r = _mm512_set1_epi64(static_cast<long long>(radius));
+  for (std::size_t c = 0; c < cues; ++c) hits[c] = 0;
+  std::size_t i = 0;
+  for (; i + 8 <= count; i += 8) {
+    const std::uint64_t* p = rows + i * words;
+    for (std::size_t c = 0; c < cues; ++c) {
+      const __m512i d = c == 0 ? hamming_group8<Words, true>(p, words, queries[c])
+                               : hamming_group8<Words, false>(p, words, queries[c]);
+      const auto m = static_cast<unsigned>(_mm512_cmple_epu64_mask(d, r));
+      if (m != 0) hits[c] = hamming_append_hits(d, m, i, hit_rows + c * count, hit_distances + c * count, hits[c]);
+    }
+  }
+  if (i < count) {
+    for (std::size_t c = 0; c < cues; ++c) {
+      const __m512i d = hamming_group_partial(rows + i * words, words, queries[c], count - i);
+      const auto m = static_cast<unsigned>(_mm512_cmple_epu64_mask(d, r)) & ((1U << (count - i)) - 1U);
+      if (m != 0) hits[c] = hamming_append_hits(d, m, i, hit_rows + c * count, hit_distances + c * count, hits[c]);
+    }
+  }
+}
+
 CAIRN_DETAIL_TARGET_POP
 #undef CAIRN_DETAIL_TARGET_AVX512_VPOPCNTDQ
 #undef CAIRN_DETAIL_HAMMING_INLINE
@@ -314,6 +344,34 @@ inline std::size_t hamming_rows_within(hamming_kernel k, const std::uint64_t* ro
     }
   }
   return hits;
+}
+
+/// The most queries hamming_rows_within_many takes per call.
+inline constexpr std::size_t hamming_max_queries = 8;
+
+/// hamming_rows_within for `cues` <= hamming_max_queries queries at once (queries[c] for c < cues): cue c's hits
+/// go to hit_rows[c·count …] and hit_distances[c·count …] (each cues·count long), their number to hits[c]. The
+/// VPOPCNTDQ kernel reads each group of rows from memory once for all the queries; the others run
+/// hamming_rows_within once per query (the caller keeps `rows` small enough to stay in cache). Thread safety:
+/// pure function of its arguments.
+inline void hamming_rows_within_many(hamming_kernel k, const std::uint64_t* rows, std::size_t words,
+                                     const std::uint64_t* const* queries, std::size_t cues, std::size_t count,
+                                     std::uint32_t radius, std::uint32_t* hit_rows, std::uint32_t* hit_distances,
+                                     std::size_t* hits) noexcept {
+#if defined(CAIRN_DETAIL_KERNEL_AVX512)
+  if (k == hamming_kernel::avx512_vpopcntdq) {
+    if (words == 16) {
+      hamming_within_many_avx512_fixed<16>(rows, words, queries, cues, count, radius, hit_rows, hit_distances, hits);
+    } else {
+      hamming_within_many_avx512_fixed<0>(rows, words, queries, cues, count, radius, hit_rows, hit_distances, hits);
+    }
+    return;
+  }
+#endif
+  for (std::size_t c = 0; c < cues; ++c) {
+    hits[c] =
+        hamming_rows_within(k, rows, words, queries[c], count, radius, hit_rows + c * count, hit_distances + c * count);
+  }
 }
 
 }  // namespace cairn::detail
