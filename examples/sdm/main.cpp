@@ -2,7 +2,8 @@
 // navigation by Mendes, Crisóstomo & Coimbra 2008): each view is a small grey-level image (8 × 8 bytes, a corridor
 // whose pattern drifts as the robot moves), Gray-coded into a 512-bit address; the memory stores view t → view t+1.
 // The robot then starts from a noisy view in the middle of the route and follows it to the end, and a view it has
-// never seen gets it "lost". The memory is saved and loaded back, and the loaded copy follows the same route.
+// never seen gets it "lost"; noisy views of every place are read in one batch. The memory is saved and loaded back, and
+// the loaded copy follows the same route.
 #include <cairn/sdm.hpp>
 
 #include <algorithm>
@@ -53,6 +54,19 @@ int main() {
   const auto unknown = memory.follow(cairn::BitVector::random(512, rng));
   std::printf("from a view never seen (%zu bits from the nearest view): %s\n", unknown.distance.front(),
               unknown.stop == cairn::FollowStop::too_far ? "lost (too far from every stored view)" : "other");
+
+  // Where is the robot? Noisy views of every place but the last, read in one batch: read_many scans the hard
+  // locations once for all 49 cues (instead of 49 scans), and each read predicts the view after the cue's place.
+  std::vector<cairn::BitVector> noisy;
+  for (std::size_t t = 0; t + 1 < route.size(); ++t) {
+    cairn::BitVector v = route[t];
+    for (int i = 0; i < 40; ++i) v.flip(static_cast<std::size_t>(cairn::uniform_index(rng, v.size())));
+    noisy.push_back(v);
+  }
+  const std::vector<cairn::SdmRead> reads = memory.memory().read_many(noisy);
+  std::size_t recognised = 0;
+  for (std::size_t t = 0; t < reads.size(); ++t) recognised += memory.nearest_view(reads[t].bits).first == t + 1;
+  std::printf("49 noisy views read in one batch: the next place recognised for %zu of them\n", recognised);
 
   std::stringstream file;
   cairn::save_sdm(file, memory);
