@@ -1,7 +1,8 @@
 // Sparse distributed memory benchmarks: the activation scan (XOR + popcount over the M addresses, Hamming radius)
 // at M = 10⁶, N = 1000 (128 MB of addresses: memory-bandwidth bound) on 1 and 2 threads, each Hamming kernel
-// forced, reads and writes at M = 10⁶, N = 1000 and at M = 10⁵, N = 256. Each scan reports its address bytes per
-// second and the fraction of this machine's measured read bandwidth (bench/machine.hpp). Brogliato's published
+// forced, the batched activation (activate_many: B cues for one pass over the addresses, with the time per cue),
+// reads and writes at M = 10⁶, N = 1000 and at M = 10⁵, N = 256. Each scan reports its address bytes per second and
+// this machine's read bandwidth measured in the same process (bench/machine.hpp), to divide by. Brogliato's published
 // single-core scan at the same size is 12.25 ms. The addresses come from the generator bench/peers/sdm.py shares
 // (splitmix64 of the word index), so the NumPy peer scans the same data: both print the active count.
 #include <benchmark/benchmark.h>
