@@ -541,7 +541,8 @@ const cairn::cli::RegisterCommand registration{
       follow->add_option("--memory", f->memory, "MEM.sdm stored with --sequence");
       follow->add_option("--cue", f->cue, "ROW.csv: one row, the starting view");
       follow->add_option("--max-steps", f->max_steps, "Most steps (1000)");
-      follow->add_option("--lost-distance", f->lost_distance, "Lost beyond this Hamming distance (0 = bits / 4)");
+      follow->add_option("--lost-distance", f->lost_distance,
+                         "Lost beyond this distance: Hamming bits, or L1 for arithmetic (0 = bits / 4; 255 n / 6)");
       follow->add_option("--output", f->output, "Write the followed views as CSV");
       follow->callback([f] { run_follow(*f); });
 
