@@ -13,6 +13,7 @@
 #include <ranges>
 #include <span>
 #include <string>
+#include <tuple>
 #include <type_traits>
 #include <vector>
 
@@ -40,6 +41,18 @@ struct ArithmeticSdmRead {
   std::vector<int> values;    ///< means rounded to the nearest integer (halves away from zero), in [0, 255]
   std::size_t active = 0;     ///< locations the address activated
   std::size_t written = 0;    ///< of those, the ones written at least once (the mean is over these)
+};
+
+/// An iterated read x_{s+1} = read(x_s).values of the arithmetic memory, from the cue x_0 (RecallStop as for the
+/// binary memory; no_active: an address activated no location that was ever written).
+struct ArithmeticRecallResult {
+  std::vector<int> values;  ///< the last read's values (all 0 when it stopped at no_active)
+  std::size_t steps = 0;    ///< reads made
+  RecallStop stop = RecallStop::step_limit;
+  std::size_t cycle_length = 0;  ///< for RecallStop::cycle: the period
+  std::size_t min_active = 0;    ///< fewest active locations over the reads
+  double mean_active = 0;        ///< mean active locations over the reads
+  [[nodiscard]] bool converged() const noexcept { return stop == RecallStop::fixed_point; }
 };
 
 namespace detail {
@@ -273,6 +286,33 @@ class ArithmeticSparseDistributedMemory {
           }
         },
         threads.count);
+    return out;
+  }
+
+  /// Auto-associative recall: x_{s+1} = read(x_s).values from x_0 = cue (rounded to bytes), until a fixed point
+  /// (x_{s+1} = x_s), a cycle (x_{s+1} equals an earlier x), an address that activates no written location, or
+  /// max_steps reads. Needs data_values = address_values. Cost: up to max_steps reads. Throws
+  /// cairn::invalid_input when data_values ≠ address_values, max_steps = 0, or for a cue as activate().
+  template <std::ranges::sized_range R>
+  [[nodiscard]] ArithmeticRecallResult recall(const R& cue, const RecallOptions& options = {},
+                                              Threads threads = {}) const {
+    constexpr const char* fn = "cairn::ArithmeticSparseDistributedMemory::recall";
+    if (parameters_.data_values != parameters_.address_values) {
+      detail::throw_invalid(
+          fn, "data_values", parameters_.data_values,
+          "must equal address_values = " + std::to_string(parameters_.address_values) + " for iterated reads");
+    }
+    if (options.max_steps == 0) detail::throw_invalid(fn, "options.max_steps", options.max_steps, "must be >= 1");
+    const std::vector<std::uint8_t> a = checked_address(fn, cue);
+    ArithmeticRecallResult out;
+    out.values = detail::iterate_reads(
+        std::vector<int>(a.begin(), a.end()), options.max_steps,
+        [&](const std::vector<int>& x) {
+          const std::vector<std::uint8_t> bytes(x.begin(), x.end());
+          ArithmeticSdmRead r = read(activate_bytes(bytes, threads), threads);
+          return std::tuple<std::vector<int>, std::size_t, bool>{std::move(r.values), r.active, r.written != 0};
+        },
+        out);
     return out;
   }
 

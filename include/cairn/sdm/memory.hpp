@@ -10,8 +10,10 @@
 #include <cstdint>
 #include <limits>
 #include <memory>
+#include <new>
 #include <span>
 #include <string>
+#include <tuple>
 #include <type_traits>
 #include <utility>
 #include <vector>
@@ -95,21 +97,30 @@ namespace detail {
 struct SdmAccess;
 
 inline constexpr std::size_t sdm_scan_block = 4096;
+/// activate_many: bytes of addresses tested against every cue before the next ones are read (fits the L2 cache).
+inline constexpr std::size_t sdm_batch_bytes = std::size_t{64} << 10;
 
-/// std::allocator plus the transparent-huge-page hint: the M·N/8 bytes of addresses are scanned front to back on
-/// every access, and 2 MiB pages spare the scan a TLB miss every 4 KiB.
+/// Aligned storage plus the transparent-huge-page hint: the M·N/8 bytes of addresses are scanned front to back on
+/// every access, and 2 MiB pages spare the scan a TLB miss every 4 KiB. Arrays of huge_page_min_bytes or more start
+/// on a 2 MiB boundary (every page of them can be a huge page), smaller ones on a 64-byte cache line (so a row of
+/// 16 words is two whole lines).
 template <class T>
 struct HugePageAllocator {
   using value_type = T;
   HugePageAllocator() = default;
   template <class U>
   constexpr HugePageAllocator(const HugePageAllocator<U>&) noexcept {}  // NOLINT(google-explicit-constructor)
-  [[nodiscard]] T* allocate(std::size_t n) {
-    T* p = std::allocator<T>{}.allocate(n);
-    advise_huge_pages(p, n * sizeof(T));
-    return p;
+  static constexpr std::align_val_t alignment(std::size_t bytes) noexcept {
+    return std::align_val_t{bytes >= huge_page_min_bytes ? huge_page_bytes : std::size_t{64}};
   }
-  void deallocate(T* p, std::size_t n) noexcept { std::allocator<T>{}.deallocate(p, n); }
+  [[nodiscard]] T* allocate(std::size_t n) {
+    if (n > std::numeric_limits<std::size_t>::max() / sizeof(T)) throw std::bad_array_new_length();
+    const std::size_t bytes = n * sizeof(T);
+    void* p = ::operator new(bytes, alignment(bytes));
+    advise_huge_pages(p, bytes);
+    return static_cast<T*>(p);
+  }
+  void deallocate(T* p, std::size_t n) noexcept { ::operator delete(p, alignment(n * sizeof(T))); }
   template <class U>
   friend bool operator==(const HugePageAllocator&, const HugePageAllocator<U>&) noexcept {
     return true;
@@ -132,6 +143,45 @@ inline SdmActiveSet concatenate_active_sets(const std::vector<SdmActiveSet>& par
     out.distances.insert(out.distances.end(), p.distances.begin(), p.distances.end());
   }
   return out;
+}
+
+/// The iterated read both memories' recall() runs: x_{s+1} = read(x_s).value from x_0 = cue until a read finds
+/// nothing (no_active), x_{s+1} = x_s (fixed_point), x_{s+1} equals an earlier x (cycle) or max_steps reads.
+/// `read(x)` returns {value, active locations, whether it found data}. Fills every field of `out` (a
+/// RecallResult-like struct) but the last value, which it returns.
+template <class Value, class Read, class Result>
+Value iterate_reads(const Value& cue, std::size_t max_steps, Read&& read, Result& out) {
+  std::vector<Value> history{cue};
+  out.min_active = std::numeric_limits<std::size_t>::max();
+  double active_total = 0;
+  Value x = cue;
+  Value last{};
+  for (std::size_t s = 0; s < max_steps; ++s) {
+    auto [next, active, found] = read(x);
+    ++out.steps;
+    out.min_active = std::min(out.min_active, active);
+    active_total += static_cast<double>(active);
+    last = next;
+    if (!found) {
+      out.stop = RecallStop::no_active;
+      break;
+    }
+    if (next == x) {
+      out.stop = RecallStop::fixed_point;
+      break;
+    }
+    const auto seen = std::find(history.begin(), history.end(), next);
+    if (seen != history.end()) {
+      out.stop = RecallStop::cycle;
+      out.cycle_length = static_cast<std::size_t>(history.end() - seen);
+      break;
+    }
+    history.push_back(next);
+    x = std::move(next);
+    out.stop = RecallStop::step_limit;
+  }
+  out.mean_active = active_total / static_cast<double>(out.steps);
+  return last;
 }
 
 }  // namespace detail
@@ -277,17 +327,9 @@ class SparseDistributedMemory {
       parallel_for(
           blocks,
           [&](std::size_t b) {
-            std::uint32_t buffer[detail::sdm_scan_block];
             const std::size_t first = b * detail::sdm_scan_block;
             const std::size_t count = std::min(detail::sdm_scan_block, parameters_.locations - first);
-            detail::hamming_rows(kernel, addresses_.data() + first * words_, words_, address.words().data(), count,
-                                 buffer);
-            for (std::size_t i = 0; i < count; ++i) {
-              if (buffer[i] <= r) {
-                parts[b].locations.push_back(first + i);
-                parts[b].distances.push_back(buffer[i]);
-              }
-            }
+            scan_radius(kernel, first, count, address.words().data(), r, parts[b]);
           },
           threads.count);
     } else if (parameters_.activation == SdmActivation::nearest) {
@@ -330,6 +372,73 @@ class SparseDistributedMemory {
           threads.count);
     }
     return detail::concatenate_active_sets(parts);
+  }
+
+  /// The activations of several addresses, result[c] = activate(cues[c]). With the radius rule the addresses are
+  /// read once for all the cues: each block of locations (about 64 KiB of addresses, which stays in the core's L2
+  /// cache) is tested against every cue before the next block is read (with VPOPCNTDQ, each 8 locations against 8
+  /// cues at a time while they are in L1), so B cues cost about one pass of memory traffic plus B times the
+  /// XOR/popcount arithmetic, instead of B passes (see the speed section of docs/sdm.md). The other rules activate each
+  /// cue in turn. Cost: O(M·N/64·B) operations, one pass over the M·N/8 bytes of addresses (radius). Throws
+  /// cairn::invalid_input for a cue of the wrong width. Thread safety: as activate(); the results are the same for any
+  /// thread count.
+  [[nodiscard]] std::vector<SdmActiveSet> activate_many(std::span<const BitVector> cues, Threads threads = {}) const {
+    constexpr const char* fn = "cairn::SparseDistributedMemory::activate_many";
+    for (std::size_t c = 0; c < cues.size(); ++c) {
+      check_width(fn, "cues[" + std::to_string(c) + "]", cues[c], parameters_.address_bits);
+    }
+    std::vector<SdmActiveSet> out;
+    out.reserve(cues.size());
+    if (parameters_.activation != SdmActivation::radius || cues.size() <= 1) {
+      for (const auto& cue : cues) out.push_back(activate(cue, threads));
+      return out;
+    }
+    const std::size_t blocks = block_count(parameters_.locations, detail::sdm_scan_block);
+    std::vector<std::vector<SdmActiveSet>> parts(cues.size(), std::vector<SdmActiveSet>(blocks));  // [cue][block]
+    const detail::hamming_kernel kernel = detail::hamming_kernel_for(detail::active_kernel_isa());
+    const auto r = static_cast<std::uint32_t>(parameters_.radius);
+    const std::size_t sub =
+        std::clamp<std::size_t>(detail::sdm_batch_bytes / (words_ * sizeof(std::uint64_t)), 1, detail::sdm_scan_block);
+    parallel_for(
+        blocks,
+        [&](std::size_t b) {
+          const std::size_t first = b * detail::sdm_scan_block;
+          const std::size_t count = std::min(detail::sdm_scan_block, parameters_.locations - first);
+          std::vector<std::uint32_t> hit_rows(detail::hamming_max_queries * sub);
+          std::vector<std::uint32_t> hit_distances(detail::hamming_max_queries * sub);
+          for (std::size_t s = 0; s < count; s += sub) {
+            const std::size_t n = std::min(sub, count - s);
+            const std::uint64_t* rows = addresses_.data() + (first + s) * words_;
+            for (std::size_t c0 = 0; c0 < cues.size(); c0 += detail::hamming_max_queries) {
+              const std::size_t group = std::min(detail::hamming_max_queries, cues.size() - c0);
+              const std::uint64_t* queries[detail::hamming_max_queries];
+              std::size_t hits[detail::hamming_max_queries];
+              for (std::size_t j = 0; j < group; ++j) queries[j] = cues[c0 + j].words().data();
+              detail::hamming_rows_within_many(kernel, rows, words_, queries, group, n, r, hit_rows.data(),
+                                               hit_distances.data(), hits);
+              for (std::size_t j = 0; j < group; ++j) {
+                SdmActiveSet& part = parts[c0 + j][b];
+                for (std::size_t h = 0; h < hits[j]; ++h) {
+                  part.locations.push_back(first + s + hit_rows[j * n + h]);
+                  part.distances.push_back(hit_distances[j * n + h]);
+                }
+              }
+            }
+          }
+        },
+        threads.count);
+    for (const auto& p : parts) out.push_back(detail::concatenate_active_sets(p));
+    return out;
+  }
+
+  /// Reads at several addresses, result[c] = read(cues[c]); the activations are found by activate_many (one pass
+  /// over the addresses for the radius rule). Throws as activate_many.
+  [[nodiscard]] std::vector<SdmRead> read_many(std::span<const BitVector> cues, Threads threads = {}) const {
+    const std::vector<SdmActiveSet> active = activate_many(cues, threads);
+    std::vector<SdmRead> out;
+    out.reserve(active.size());
+    for (const auto& a : active) out.push_back(read(a, threads));
+    return out;
   }
 
   /// Writes `data` at `address`: for every active location and data bit b, counter += (data_b ? +1 : −1),
@@ -459,35 +568,13 @@ class SparseDistributedMemory {
     if (options.max_steps == 0) detail::throw_invalid(fn, "options.max_steps", options.max_steps, "must be >= 1");
     check_width(fn, "cue", cue, parameters_.address_bits);
     RecallResult out;
-    std::vector<BitVector> history{cue};
-    out.min_active = std::numeric_limits<std::size_t>::max();
-    double active_total = 0;
-    BitVector x = cue;
-    for (std::size_t s = 0; s < options.max_steps; ++s) {
-      const SdmRead r = read(x, threads);
-      ++out.steps;
-      out.min_active = std::min(out.min_active, r.active);
-      active_total += static_cast<double>(r.active);
-      out.bits = r.bits;
-      if (r.active == 0) {
-        out.stop = RecallStop::no_active;
-        break;
-      }
-      if (r.bits == x) {
-        out.stop = RecallStop::fixed_point;
-        break;
-      }
-      const auto seen = std::find(history.begin(), history.end(), r.bits);
-      if (seen != history.end()) {
-        out.stop = RecallStop::cycle;
-        out.cycle_length = static_cast<std::size_t>(history.end() - seen);
-        break;
-      }
-      history.push_back(r.bits);
-      x = r.bits;
-      out.stop = RecallStop::step_limit;
-    }
-    out.mean_active = active_total / static_cast<double>(out.steps);
+    out.bits = detail::iterate_reads(
+        cue, options.max_steps,
+        [&](const BitVector& x) {
+          SdmRead r = read(x, threads);
+          return std::tuple<BitVector, std::size_t, bool>{std::move(r.bits), r.active, r.active != 0};
+        },
+        out);
     return out;
   }
 
@@ -576,6 +663,20 @@ class SparseDistributedMemory {
                   coordinates_.begin() + static_cast<std::ptrdiff_t>(i * k + k));
       }
     });
+  }
+
+  // Appends the locations of [first, first + count) within Hamming distance r of `query` to `out`, ascending
+  // (count <= sdm_scan_block).
+  void scan_radius(detail::hamming_kernel kernel, std::size_t first, std::size_t count, const std::uint64_t* query,
+                   std::uint32_t r, SdmActiveSet& out) const {
+    std::uint32_t rows[detail::sdm_scan_block];
+    std::uint32_t dist[detail::sdm_scan_block];
+    const std::size_t hits =
+        detail::hamming_rows_within(kernel, addresses_.data() + first * words_, words_, query, count, r, rows, dist);
+    for (std::size_t h = 0; h < hits; ++h) {
+      out.locations.push_back(first + rows[h]);
+      out.distances.push_back(dist[h]);
+    }
   }
 
   static void check_width(const char* fn, const std::string& argument, const BitVector& v, std::size_t bits) {
