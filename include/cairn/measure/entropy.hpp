@@ -41,12 +41,17 @@ double normalized_entropy(const V& counts) {
   return entropy / std::log2(static_cast<double>(c.size()));
 }
 
-/// Normalized entropy of every row of `table` over its columns (Rituerto et al. 2016: how one object's features spread
-/// over the n classes or words, n = table.columns()). Rows are the labels that occur, so none is empty. O(cells +
-/// rows).
-inline std::vector<double> row_normalized_entropy(const ContingencyTable& table) {
+/// As row_normalized_entropy(table), over `categories` ≥ table.columns() categories: the columns that occur plus
+/// categories − columns() empty ones (Rituerto et al. 2016 divide by log₂ of the vocabulary's number of classes or
+/// words, some of which may receive none of the items). All zeros when categories ≤ 1. O(cells + rows).
+/// Throws cairn::invalid_input when categories < table.columns().
+inline std::vector<double> row_normalized_entropy(const ContingencyTable& table, std::size_t categories) {
+  if (categories < table.columns()) {
+    detail::throw_invalid("cairn::row_normalized_entropy", "categories", categories,
+                          "must be >= table.columns() = " + std::to_string(table.columns()));
+  }
   std::vector<double> entropy(table.rows(), 0.0);
-  const std::size_t n = table.columns();
+  const std::size_t n = categories;
   if (n <= 1) return entropy;
   for (const ContingencyCell& cell : table.cells) {
     const double f = static_cast<double>(cell.count) / static_cast<double>(table.row_sums[cell.row]);
@@ -55,6 +60,13 @@ inline std::vector<double> row_normalized_entropy(const ContingencyTable& table)
   const double scale = std::log2(static_cast<double>(n));
   for (double& h : entropy) h /= scale;
   return entropy;
+}
+
+/// Normalized entropy of every row of `table` over its columns (Rituerto et al. 2016: how one object's features spread
+/// over the n classes or words, n = table.columns()). Rows are the labels that occur, so none is empty. O(cells +
+/// rows).
+inline std::vector<double> row_normalized_entropy(const ContingencyTable& table) {
+  return row_normalized_entropy(table, table.columns());
 }
 
 }  // namespace cairn
