@@ -174,3 +174,13 @@ TEST_CASE("ceiling camera: bad input", "[ceiling_camera]") {
   CHECK(invalid_input_message([] { (void)cairn::make_ceiling_camera_sequence(cairn::CeilingWorld{}); }) ==
         "cairn::make_ceiling_camera_sequence: world: has no key-points: make it with cairn::make_ceiling_world");
 }
+
+TEST_CASE("make_ceiling_camera_sequence: patches do not change the descriptors", "[ceiling_camera]") {
+  const auto with = cairn::make_ceiling_camera_sequence(cairn::make_ceiling_world({.patch_size = 4, .seed = 9}),
+                                                        {.waypoints = 4, .seed = 9});
+  const auto without =
+      cairn::make_ceiling_camera_sequence(cairn::make_ceiling_world({.seed = 9}), {.waypoints = 4, .seed = 9});
+  CHECK(with.descriptors == without.descriptors);
+  CHECK(with.patches.cols() == 16);
+  CHECK(without.patches.size() == 0);
+}

@@ -60,13 +60,16 @@ inline constexpr std::size_t annotated_ceiling_objects = 4;
 struct CeilingWorldOptions {
   double width = 24, depth = 12;  ///< m, the floor the robot drives on
   std::size_t round_ceiling_lamps = 10, halogen_lamps = 12, wall_lights = 8, windows = 4;
-  std::size_t lamp_lookalikes = 10, signs = 8;
+  std::size_t lamp_lookalikes = 14, signs = 8;
   double ceiling_height = 2.0;  ///< m above the camera: lamps, halogen spots, look-alikes, signs, clutter
   double wall_height = 1.2;     ///< m above the camera: wall lights and windows (seen at lower θ)
   std::size_t parts = 2;        ///< key-points per object (a window has twice as many, spread over its frame)
   std::size_t descriptor_size = 32;
+  /// Appearance variants (models) of every kind: each object is one of them at random, so one kind's key-points fall
+  /// into several classes (as lamps of different models do). Look-alike variant v mimics round-lamp variant v.
+  std::size_t variants = 3;
   /// How much the key-points of two instances of one kind differ (norm of the offset, before normalisation).
-  double instance_spread = 0.08;
+  double instance_spread = 0.1;
   /// How fast a key-point's descriptor changes with θ (norm of the change per radian, before normalisation).
   double appearance_change = 0.5;
   double lookalike_shift = 0.5;  ///< rad: a look-alike at θ looks like a round lamp at θ − shift
@@ -78,6 +81,7 @@ struct CeilingWorldOptions {
 struct CeilingObject {
   CeilingObjectKind kind = CeilingObjectKind::sign;
   double x = 0, y = 0, height = 0;  ///< m; height above the camera
+  std::size_t variant = 0;          ///< which of the kind's appearance variants
 };
 
 /// A world: its objects and the appearance model of their key-points.
@@ -100,7 +104,7 @@ struct CeilingCameraOptions {
   double min_altitude = 0.6;     ///< rad: the camera sees key-points with θ >= this (a wide-angle lens)
   double detection = 0.9;        ///< probability that a visible, untracked key-point is detected in a frame
   double drop_out = 0.1;         ///< probability per frame that a track is lost (its key-point starts a new set later)
-  double noise = 0.06;           ///< norm of one observation's descriptor noise (before normalisation)
+  double noise = 0.1;            ///< norm of one observation's descriptor noise (before normalisation)
   double clutter = 0.5;          ///< mean new clutter key-points (unique scene points) per frame
   double clutter_length = 3;     ///< mean frames a clutter key-point is tracked
   std::size_t min_set_size = 2;  ///< tracks shorter than this are dropped
@@ -154,8 +158,8 @@ inline double altitude_angle(double dx, double dy, double height) { return std::
 }  // namespace detail
 
 /// A world of `options`' objects at uniform random positions, with the appearance model of their key-points.
-/// Kinds share a key-point appearance (instances differ by instance_spread); look-alikes share the round lamps' with
-/// the θ shift. O(objects · parts · descriptor_size). Deterministic in options.seed.
+/// Objects of one kind and variant share a key-point appearance (instances differ by instance_spread); look-alikes
+/// share the round lamps' with the θ shift. O(objects · parts · descriptor_size). Deterministic in options.seed.
 /// Throws cairn::invalid_input for a non-positive or non-finite size, height or shift, descriptor_size < 2, parts = 0,
 /// negative spread or change, or no object at all.
 inline CeilingWorld make_ceiling_world(const CeilingWorldOptions& options = {}) {
@@ -177,6 +181,7 @@ inline CeilingWorld make_ceiling_world(const CeilingWorldOptions& options = {}) 
     detail::throw_invalid(function, "options.descriptor_size", options.descriptor_size, "must be >= 2");
   }
   if (options.parts == 0) detail::throw_invalid(function, "options.parts", options.parts, "must be >= 1");
+  if (options.variants == 0) detail::throw_invalid(function, "options.variants", options.variants, "must be >= 1");
   const std::array<std::size_t, 6> counts{options.round_ceiling_lamps, options.halogen_lamps,
                                           options.wall_lights,         options.windows,
                                           options.lamp_lookalikes,     options.signs};
@@ -190,9 +195,9 @@ inline CeilingWorld make_ceiling_world(const CeilingWorldOptions& options = {}) 
   const std::size_t size = options.descriptor_size;
   const auto n = static_cast<Eigen::Index>(size);
   world.common = detail::random_unit_vector(size, rng);
-  // One appearance per kind and part index: base = normalise(0.8 common + 0.6 random), change along a random
+  // One appearance per kind, variant and part index: base = normalise(0.8 common + 0.6 random), change along a random
   // direction; windows have 2 · parts parts.
-  const std::size_t kinds = counts.size();
+  const std::size_t kinds = counts.size() * options.variants;  // (kind, variant) pairs, kind-major
   const std::size_t max_parts = 2 * options.parts;
   std::vector<Eigen::VectorXd> kind_base(kinds * max_parts), kind_change(kinds * max_parts);
   for (std::size_t k = 0; k < kinds; ++k) {
@@ -202,32 +207,39 @@ inline CeilingWorld make_ceiling_world(const CeilingWorldOptions& options = {}) 
       kind_change[k * max_parts + p] = options.appearance_change * detail::random_unit_vector(size, rng);
     }
   }
-  const std::size_t lamp = static_cast<std::size_t>(CeilingObjectKind::round_ceiling_lamp);
-  const std::size_t lookalike = static_cast<std::size_t>(CeilingObjectKind::lamp_lookalike);
-  for (std::size_t p = 0; p < max_parts; ++p) {
-    kind_change[lookalike * max_parts + p] = kind_change[lamp * max_parts + p];
-    kind_base[lookalike * max_parts + p] =
-        kind_base[lamp * max_parts + p] + options.lookalike_shift * kind_change[lamp * max_parts + p];
+  for (std::size_t v = 0; v < options.variants; ++v) {
+    const std::size_t lamp = static_cast<std::size_t>(CeilingObjectKind::round_ceiling_lamp) * options.variants + v;
+    const std::size_t lookalike = static_cast<std::size_t>(CeilingObjectKind::lamp_lookalike) * options.variants + v;
+    for (std::size_t p = 0; p < max_parts; ++p) {
+      kind_change[lookalike * max_parts + p] = kind_change[lamp * max_parts + p];
+      kind_base[lookalike * max_parts + p] =
+          kind_base[lamp * max_parts + p] + options.lookalike_shift * kind_change[lamp * max_parts + p];
+    }
   }
 
   std::vector<Eigen::VectorXd> bases, changes;
-  for (std::size_t k = 0; k < kinds; ++k) {
+  for (std::size_t k = 0; k < counts.size(); ++k) {
     const auto kind = static_cast<CeilingObjectKind>(k);
     const bool on_wall = kind == CeilingObjectKind::wall_light || kind == CeilingObjectKind::window;
     const std::size_t parts = kind == CeilingObjectKind::window ? max_parts : options.parts;
     const double spread = kind == CeilingObjectKind::window ? 0.6 : 0.15;  // m, parts around the centre
     for (std::size_t i = 0; i < counts[k]; ++i) {
       CeilingObject object{kind, uniform_real(rng, 0.0, options.width), uniform_real(rng, 0.0, options.depth),
-                           on_wall ? options.wall_height : options.ceiling_height};
+                           on_wall ? options.wall_height : options.ceiling_height, 0};
       const std::size_t index = world.objects.size();
+      // Look-alike i takes variant i mod variants, so every round-lamp variant has its look-alikes.
+      object.variant = kind == CeilingObjectKind::lamp_lookalike
+                           ? i % options.variants
+                           : static_cast<std::size_t>(uniform_index(rng, options.variants));
+      const std::size_t appearance = k * options.variants + object.variant;
       world.objects.push_back(object);
       for (std::size_t p = 0; p < parts; ++p) {
         world.part_position.push_back({object.x + uniform_real(rng, -spread, spread),
                                        object.y + uniform_real(rng, -spread, spread), object.height});
         world.part_object.push_back(index);
         Eigen::VectorXd offset = detail::random_unit_vector(size, rng) * options.instance_spread;
-        bases.push_back(kind_base[k * max_parts + p] + offset);
-        changes.push_back(kind_change[k * max_parts + p]);
+        bases.push_back(kind_base[appearance * max_parts + p] + offset);
+        changes.push_back(kind_change[appearance * max_parts + p]);
       }
     }
   }
@@ -289,6 +301,7 @@ inline CeilingCameraSequence make_ceiling_camera_sequence(const CeilingWorld& wo
   const CeilingWorldOptions& w = world.options;
   const std::size_t size = static_cast<std::size_t>(world.part_base.cols());
   Rng rng(options.seed);
+  Rng pixel_rng = Rng::stream(options.seed, 1);  // its own stream: the descriptors do not depend on patch_size
   CeilingCameraSequence out;
 
   // The route: straight legs between waypoints, one frame every `step` metres.
@@ -398,7 +411,7 @@ inline CeilingCameraSequence make_ceiling_camera_sequence(const CeilingWorld& wo
       if (pixels > 0) {
         const Eigen::VectorXd image = world.patch_projection * x;
         for (Eigen::Index k = 0; k < image.size(); ++k) {
-          const double gray = 128.0 + 50.0 * image(k) + options.pixel_noise * standard_normal(rng);
+          const double gray = 128.0 + 50.0 * image(k) + options.pixel_noise * standard_normal(pixel_rng);
           out.patches(r, k) = static_cast<float>(std::clamp(gray, 0.0, 255.0));
         }
       }
