@@ -21,6 +21,7 @@ TEST_CASE("make_ceiling_world: objects, parts, the look-alikes' shifted appearan
                                            .signs = 0,
                                            .parts = 2,
                                            .descriptor_size = 16,
+                                           .variants = 1,
                                            .instance_spread = 0.0,
                                            .patch_size = 4,
                                            .seed = 5};
@@ -58,6 +59,29 @@ TEST_CASE("make_ceiling_world: objects, parts, the look-alikes' shifted appearan
           Approx(0.0).margin(1e-12));
   }
   CHECK((world.part_base.row(0) - world.part_base.row(1)).norm() > 0.3);
+
+  // With two variants: look-alike i is variant i mod 2 and mimics a round lamp of that variant.
+  auto two = options;
+  two.variants = 2;
+  two.round_ceiling_lamps = 8;
+  const auto w2 = cairn::make_ceiling_world(two);
+  std::size_t matched = 0;
+  for (std::size_t q = 0; q < w2.part_object.size(); ++q) {
+    const auto& alike = w2.objects[w2.part_object[q]];
+    if (alike.kind != cairn::CeilingObjectKind::lamp_lookalike) continue;
+    for (std::size_t r = 0; r < w2.part_object.size(); ++r) {
+      const auto& lamp = w2.objects[w2.part_object[r]];
+      if (lamp.kind != cairn::CeilingObjectKind::round_ceiling_lamp || lamp.variant != alike.variant) continue;
+      const auto qi = static_cast<Eigen::Index>(q), ri = static_cast<Eigen::Index>(r);
+      if ((w2.part_change.row(qi) - w2.part_change.row(ri)).norm() < 1e-12) {
+        CHECK((w2.part_base.row(qi) - w2.part_base.row(ri) - 0.5 * w2.part_change.row(ri)).norm() ==
+              Approx(0.0).margin(1e-12));
+        ++matched;
+        break;
+      }
+    }
+  }
+  CHECK(matched == 4);  // both parts of both look-alikes (variants 0 and 1; 8 lamps cover both variants here)
 }
 
 TEST_CASE("make_ceiling_camera_sequence: tracked sets, angles, labels, determinism", "[ceiling_camera]") {
