@@ -1,0 +1,208 @@
+// The set-distance matrix's two paths: the blocked one (squared descriptor distances of a block of sets against
+// another from the SIMD kernel of core/detail/nearest_centre.hpp, then a fused pass that applies the altitude penalty
+// and keeps the least value per feature in both directions) and the direct one (one metric call per pair).
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <numbers>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "cairn/core/detail/kernel_isa.hpp"
+#include "cairn/core/detail/nearest_centre.hpp"
+#include "cairn/core/parallel.hpp"
+#include "cairn/vocab/altitude.hpp"
+#include "cairn/vocab/features.hpp"
+
+namespace cairn::detail {
+
+/// A lower bound of f on [0, π] by buckets: bound(x) ≤ f(x) for every x the distance code produces. f is monotone
+/// (f′(x) = a·b·c·e^{cx}·exp(b·e^{cx}) keeps one sign), so its least value over an interval is at an end; each bucket
+/// takes the least over itself and both neighbours (so an index one off by rounding stays a bound), shrunk by a
+/// relative 10⁻⁹ for the rounding of exp.
+class PenaltyBound {
+ public:
+  static constexpr std::size_t buckets = 1024;
+
+  explicit PenaltyBound(const AltitudePenalty& penalty) noexcept {
+    const double h = std::numbers::pi / static_cast<double>(buckets);
+    for (std::size_t b = 0; b < buckets; ++b) {
+      const double lo = b == 0 ? 0.0 : static_cast<double>(b - 1) * h;
+      const double hi = std::min(std::numbers::pi, static_cast<double>(b + 2) * h);
+      const double least = std::min(penalty(lo), penalty(hi));
+      bound_[b] = std::max(0.0, least * (1.0 - 1e-9));
+    }
+    // x can exceed π by rounding, where f is (by monotonicity) at least its value at π minus that rounding
+    bound_[buckets - 1] = std::min(bound_[buckets - 1], std::max(0.0, penalty(std::numbers::pi) * (1.0 - 1e-9)));
+  }
+
+  [[nodiscard]] double operator()(double x) const noexcept {
+    auto b = static_cast<std::size_t>(x * scale);
+    if (b >= buckets) b = buckets - 1;
+    return bound_[b];
+  }
+
+ private:
+  static constexpr double scale = static_cast<double>(buckets) / std::numbers::pi;
+  std::array<double, buckets> bound_{};
+};
+
+/// D(set_i, set_j) by the definition: one metric call per pair, the mean summed in feature order.
+template <class T, class Metric>
+double set_distance_direct(const FeatureStore<T>& store, std::size_t set_i, std::size_t set_j,
+                           const AltitudePenalty& penalty, const Metric& metric) {
+  if (set_i == set_j) return 0.0;
+  const auto offsets = store.offsets();
+  double sum = 0.0;
+  for (std::size_t k = offsets[set_i]; k < offsets[set_i + 1]; ++k) {
+    const auto a = store.descriptor(k);
+    const double theta_k = reduce_angle(store.theta(k));
+    double best = std::numeric_limits<double>::infinity();
+    for (std::size_t l = offsets[set_j]; l < offsets[set_j + 1]; ++l) {
+      const double d = static_cast<double>(metric(a, store.descriptor(l)));
+      const double v = d * penalty(angle_gap(theta_k, reduce_angle(store.theta(l))));
+      best = std::min(best, v);
+    }
+    sum += best;
+  }
+  return sum / static_cast<double>(offsets[set_i + 1] - offsets[set_i]);
+}
+
+/// Every D(i, j) by set_distance_direct, rows in parallel.
+template <class T, class Metric>
+Eigen::MatrixXd set_distances_generic(const FeatureStore<T>& store, const AltitudePenalty& penalty,
+                                      const Metric& metric, int threads) {
+  const std::size_t m = store.set_count();
+  Eigen::MatrixXd out(static_cast<Eigen::Index>(m), static_cast<Eigen::Index>(m));
+  parallel_for(
+      m,
+      [&](std::size_t i) {
+        for (std::size_t j = 0; j < m; ++j) {
+          out(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) =
+              set_distance_direct(store, i, j, penalty, metric);
+        }
+      },
+      threads);
+  return out;
+}
+
+/// Features per chunk of consecutive sets (a chunk ends at the first set boundary at or past this many features),
+/// and rows per block of the squared-distance buffer.
+inline constexpr std::size_t set_chunk_features = 512;
+inline constexpr std::size_t set_row_block = 64;
+
+/// The blocked path. Chunks of whole consecutive sets; a task takes a pair of chunks (I ≤ J) and computes, for every
+/// pair of sets i ∈ I, j ∈ J (i < j when I = J), both D(i, j) and D(j, i) from one pass over the pair's squared
+/// distances. Each entry is written by one task, from values that depend on the pair only: the result does not
+/// depend on the thread count.
+template <class T>
+Eigen::MatrixXd set_distances_euclidean(const FeatureStore<T>& store, const AltitudePenalty& penalty, int threads) {
+  const std::size_t m = store.set_count();
+  const std::size_t n = store.size();
+  const std::size_t d = store.dimension();
+  const auto offsets = store.offsets();
+  Eigen::MatrixXd out = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(m), static_cast<Eigen::Index>(m));
+  if (m < 2) return out;
+
+  const kernel_isa isa = active_kernel_isa();
+  const std::vector<T> packed =
+      pack_centres<T>(n, d, [&](std::size_t f, std::size_t k) { return store.descriptor_data(f)[k]; });
+  std::vector<double> angle(n);
+  for (std::size_t f = 0; f < n; ++f) angle[f] = reduce_angle(store.theta(f));
+  const PenaltyBound bound(penalty);
+  const bool penalised = penalty.enabled;
+
+  // chunks: sets [chunk[q], chunk[q + 1])
+  std::vector<std::size_t> chunk{0};
+  for (std::size_t s = 0; s < m;) {
+    const std::size_t begin = offsets[s];
+    while (s < m && offsets[s + 1] - begin < set_chunk_features) ++s;
+    if (s < m) ++s;  // the set that reaches the size closes the chunk
+    chunk.push_back(s);
+  }
+  const std::size_t chunks = chunk.size() - 1;
+  std::vector<std::pair<std::size_t, std::size_t>> tasks;
+  for (std::size_t a = 0; a < chunks; ++a)
+    for (std::size_t b = a; b < chunks; ++b) tasks.emplace_back(a, b);
+
+  parallel_for(
+      tasks.size(),
+      [&](std::size_t t) {
+        const auto [ci, cj] = tasks[t];
+        const std::size_t si0 = chunk[ci], si1 = chunk[ci + 1];
+        const std::size_t sj0 = chunk[cj], sj1 = chunk[cj + 1];
+        const std::size_t fi0 = offsets[si0], fi1 = offsets[si1];
+        const std::size_t fj0 = offsets[sj0], fj1 = offsets[sj1];
+        const std::size_t p0 = fj0 / centre_lanes, p1 = block_count(fj1, centre_lanes);
+        const std::size_t stride = (p1 - p0) * centre_lanes;
+        const std::size_t column0 = p0 * centre_lanes;  // feature of the buffer's column 0
+        std::vector<T> squared(set_row_block * stride);
+        std::vector<const T*> rows(set_row_block);
+        std::vector<double> column_best(fj1 - fj0, std::numeric_limits<double>::infinity());
+        std::vector<double> row_sum(sj1 - sj0, 0.0);
+        std::size_t set_i = si0;
+        for (std::size_t r0 = fi0; r0 < fi1; r0 += set_row_block) {
+          const std::size_t r1 = std::min(fi1, r0 + set_row_block);
+          for (std::size_t r = r0; r < r1; ++r) rows[r - r0] = store.descriptor_data(r);
+          squared_distances_to_centres<T>(isa, rows.data(), r1 - r0, d, packed.data(), p0, p1, squared.data(), stride);
+          while (set_i < si1 && offsets[set_i] < r1) {
+            const std::size_t a0 = std::max(r0, offsets[set_i]), a1 = std::min(r1, offsets[set_i + 1]);
+            const std::size_t first_j = ci == cj ? set_i + 1 : sj0;
+            for (std::size_t j = first_j; j < sj1; ++j) {
+              const std::size_t c0 = offsets[j], c1 = offsets[j + 1];
+              double* best_c = column_best.data() + (c0 - fj0);
+              double& sum = row_sum[j - sj0];  // summed row by row, in feature order (as the definition)
+              for (std::size_t r = a0; r < a1; ++r) {
+                const T* s = squared.data() + (r - r0) * stride + (c0 - column0);
+                const double theta_r = angle[r];
+                double best_r = std::numeric_limits<double>::infinity();
+                if (penalised) {
+                  for (std::size_t c = 0; c < c1 - c0; ++c) {
+                    const auto root = static_cast<double>(std::sqrt(s[c]));
+                    const double x = angle_gap(theta_r, angle[c0 + c]);
+                    const double low = root * bound(x);
+                    if (low < best_r || low < best_c[c]) {
+                      const double v = root * penalty(x);
+                      best_r = std::min(best_r, v);
+                      best_c[c] = std::min(best_c[c], v);
+                    }
+                  }
+                } else {
+                  for (std::size_t c = 0; c < c1 - c0; ++c) {
+                    const auto v = static_cast<double>(std::sqrt(s[c]));
+                    best_r = std::min(best_r, v);
+                    best_c[c] = std::min(best_c[c], v);
+                  }
+                }
+                sum += best_r;
+              }
+            }
+            if (offsets[set_i + 1] > r1) break;  // the set goes on in the next row block
+            // set_i is complete: its row sums are D(i, j) · |set_i|, the column bests give D(j, i)
+            const auto ni = static_cast<double>(offsets[set_i + 1] - offsets[set_i]);
+            for (std::size_t j = first_j; j < sj1; ++j) {
+              const std::size_t c0 = offsets[j], c1 = offsets[j + 1];
+              double column_sum = 0.0;
+              for (std::size_t c = c0; c < c1; ++c) {
+                column_sum += column_best[c - fj0];
+                column_best[c - fj0] = std::numeric_limits<double>::infinity();
+              }
+              out(static_cast<Eigen::Index>(set_i), static_cast<Eigen::Index>(j)) = row_sum[j - sj0] / ni;
+              out(static_cast<Eigen::Index>(j), static_cast<Eigen::Index>(set_i)) =
+                  column_sum / static_cast<double>(c1 - c0);
+              row_sum[j - sj0] = 0.0;
+            }
+            ++set_i;
+          }
+        }
+      },
+      threads);
+  return out;
+}
+
+}  // namespace cairn::detail
