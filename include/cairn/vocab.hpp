@@ -7,4 +7,5 @@
 #include "cairn/vocab/classes.hpp"
 #include "cairn/vocab/distance.hpp"
 #include "cairn/vocab/features.hpp"
+#include "cairn/vocab/persistence.hpp"
 #include "cairn/vocab/vocabulary.hpp"

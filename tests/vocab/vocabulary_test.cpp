@@ -113,8 +113,13 @@ TEST_CASE("classes by DBSCAN and by agglomerative clustering, with the non-paire
   CHECK_THROWS_AS(cairn::classify_sets(D, options), cairn::invalid_input);
   options.min_points = 2;
   Eigen::MatrixXd asymmetric = D;
-  asymmetric(0, 1) = 0.06;
+  asymmetric(0, 1) = 0.2;  // symmetrised by max: 0 and 1 no longer within ε
+  CHECK(cairn::classify_sets(asymmetric, options).class_of_set == std::vector<std::size_t>{1, 0, 1, 0});
+  options.symmetrisation = cairn::Symmetrisation::min;
+  CHECK(cairn::classify_sets(asymmetric, options).class_of_set == std::vector<std::size_t>{0, 0, 1, 0});
+  options.symmetrisation = cairn::Symmetrisation::none;
   CHECK_THROWS_AS(cairn::classify_sets(asymmetric, options), cairn::invalid_input);
+  CHECK(cairn::classify_sets(D, options).class_of_set == std::vector<std::size_t>{0, 0, 1, 0});
   CHECK(cairn::parse_set_clustering("agglomerative") == cairn::SetClustering::agglomerative);
   CHECK_THROWS_AS(cairn::parse_set_clustering("kmeans"), cairn::invalid_input);
 }

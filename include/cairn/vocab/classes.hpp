@@ -18,6 +18,7 @@
 #include "cairn/core/error.hpp"
 #include "cairn/core/labels.hpp"
 #include "cairn/core/parallel.hpp"
+#include "cairn/vocab/distance.hpp"
 
 namespace cairn {
 
@@ -47,6 +48,9 @@ struct SetClassOptions {
   std::size_t min_points = 2;           ///< DBSCAN's minPts (≥ 1), the set itself included
   double threshold = 0.1;               ///< th_S (≥ 0): agglomerative merges at heights ≤ th_S are kept
   Linkage linkage = Linkage::complete;  ///< agglomerative linkage: complete = every pair in a class within th_S
+  /// How an asymmetric matrix is made symmetric first (idempotent on a symmetric one: max, mean and min of a value
+  /// with itself are the value); none requires a symmetric matrix.
+  Symmetrisation symmetrisation = Symmetrisation::max;
   Threads threads{};
 };
 
@@ -57,6 +61,7 @@ struct SetClasses {
   std::size_t class_count = 0;
   std::size_t non_paired_class = no_class;  ///< the class of the non-paired sets, or no_class when there are none
   std::vector<std::size_t> sets_per_class;  ///< class_count entries
+  SetClassOptions options{};                ///< the options that made the classes (recorded in vocabularies)
 
   /// The value of non_paired_class when every set is in a cluster.
   static constexpr std::size_t no_class = std::numeric_limits<std::size_t>::max();
@@ -81,8 +86,8 @@ inline SetClasses classes_from_labels(const std::vector<cluster_label>& labels, 
 }
 }  // namespace detail
 
-/// Classes of m tracked sets from their m × m symmetric set distances (set_distance_matrix with a symmetrisation
-/// other than none).
+/// Classes of m tracked sets from their m × m set distances (set_distance_matrix), symmetrised first by
+/// options.symmetrisation (a matrix already symmetrised the same way is unchanged by it).
 /// - DBSCAN (dbscan_precomputed): clusters numbered in the order of their least core set; noise sets form the
 ///   non-paired class.
 /// - Agglomerative (agglomerative_precomputed with options.linkage, then cut_at_height(th_S): merges at heights
@@ -95,6 +100,11 @@ template <class Derived>
 SetClasses classify_sets(const Eigen::MatrixBase<Derived>& set_distances, const SetClassOptions& options = {}) {
   constexpr std::string_view function = "cairn::classify_sets";
   if (set_distances.rows() == 0) detail::throw_invalid(function, "set_distances", "must not be empty");
+  const auto sym = static_cast<int>(options.symmetrisation);
+  if (sym < 0 || sym > 3) {
+    detail::throw_invalid(function, "options.symmetrisation", sym, "must be none, max, mean or min");
+  }
+  const Eigen::MatrixXd distances = symmetrise(set_distances, options.symmetrisation);
   if (options.clustering == SetClustering::dbscan) {
     if (!std::isfinite(options.epsilon) || options.epsilon < 0.0) {
       detail::throw_invalid(function, "options.epsilon", options.epsilon, "must be finite and >= 0");
@@ -105,8 +115,10 @@ SetClasses classify_sets(const Eigen::MatrixBase<Derived>& set_distances, const 
     dbscan_options.epsilon = options.epsilon;
     dbscan_options.min_points = options.min_points;
     dbscan_options.threads = options.threads;
-    const DbscanResult result = dbscan_precomputed(set_distances, dbscan_options);
-    return detail::classes_from_labels(result.labels, result.clusters);
+    const DbscanResult result = dbscan_precomputed(distances, dbscan_options);
+    SetClasses classes = detail::classes_from_labels(result.labels, result.clusters);
+    classes.options = options;
+    return classes;
   }
   if (options.clustering != SetClustering::agglomerative) {
     detail::throw_invalid(function, "options.clustering", static_cast<int>(options.clustering),
@@ -118,7 +130,7 @@ SetClasses classify_sets(const Eigen::MatrixBase<Derived>& set_distances, const 
   AgglomerativeOptions linkage_options;
   linkage_options.linkage = options.linkage;
   linkage_options.threads = options.threads;
-  const Dendrogram dendrogram = agglomerative_precomputed(set_distances, linkage_options);
+  const Dendrogram dendrogram = agglomerative_precomputed(distances, linkage_options);
   const std::vector<cluster_label> flat = cut_at_height(dendrogram, options.threshold);
   std::size_t k = 0;
   for (const cluster_label l : flat) k = std::max(k, l + 1);
@@ -131,7 +143,9 @@ SetClasses classify_sets(const Eigen::MatrixBase<Derived>& set_distances, const 
   }
   std::vector<cluster_label> labels(flat.size());
   for (std::size_t s = 0; s < flat.size(); ++s) labels[s] = renumber[flat[s]];
-  return detail::classes_from_labels(labels, clusters);
+  SetClasses classes = detail::classes_from_labels(labels, clusters);
+  classes.options = options;
+  return classes;
 }
 
 }  // namespace cairn

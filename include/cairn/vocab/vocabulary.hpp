@@ -41,6 +41,15 @@ struct VocabularyOptions {
   AltitudePenalty penalty{};  ///< kept with the vocabulary: the d that assignment uses
 };
 
+/// How a vocabulary was made, saved with it (the file format records every field).
+struct VocabularyParameters {
+  std::size_t words = 0;      ///< K asked for (the vocabulary may hold up to one more word per class)
+  bool enhanced = true;       ///< false for the plain k-means baseline (then the class options are unused)
+  SetClassOptions classes{};  ///< the options that made the classes (threads not recorded)
+  AngleMean angle_mean = AngleMean::circular;
+  std::uint64_t seed = 0;  ///< the k-means seed
+};
+
 /// A vocabulary: W words, each a descriptor (row w of `words`), an altitude and the class it was made in.
 template <class T = float>
 struct Vocabulary {
@@ -51,6 +60,7 @@ struct Vocabulary {
   std::size_t class_count = 0;
   std::size_t non_paired_class = SetClasses::no_class;  ///< the class of the non-paired sets, or no_class
   AltitudePenalty penalty{};                            ///< the f of the distance d used to assign features
+  VocabularyParameters parameters{};                    ///< how it was made
 
   [[nodiscard]] std::size_t size() const noexcept { return theta.size(); }
   [[nodiscard]] std::size_t dimension() const noexcept { return static_cast<std::size_t>(words.cols()); }
@@ -139,7 +149,7 @@ void add_class_words(const FeatureStore<T>& store, std::span<const std::size_t> 
 template <class T>
 Vocabulary<T> finish_vocabulary(std::size_t d, std::vector<T>&& words, std::vector<double>&& theta,
                                 std::vector<std::size_t>&& word_class, std::size_t classes, std::size_t non_paired,
-                                const AltitudePenalty& penalty) {
+                                const VocabularyOptions& options, const SetClasses* set_classes) {
   Vocabulary<T> v;
   const auto W = static_cast<Eigen::Index>(theta.size());
   v.words = Eigen::Map<const Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
@@ -148,7 +158,13 @@ Vocabulary<T> finish_vocabulary(std::size_t d, std::vector<T>&& words, std::vect
   v.word_class = std::move(word_class);
   v.class_count = classes;
   v.non_paired_class = non_paired;
-  v.penalty = penalty;
+  v.penalty = options.penalty;
+  v.parameters.words = options.words;
+  v.parameters.enhanced = set_classes != nullptr;
+  if (set_classes != nullptr) v.parameters.classes = set_classes->options;
+  v.parameters.classes.threads = {};
+  v.parameters.angle_mean = options.angle_mean;
+  v.parameters.seed = options.kmeans.seed;
   return v;
 }
 
@@ -196,7 +212,7 @@ requires std::is_floating_point_v<T> Vocabulary<T> build_vocabulary(const Featur
     detail::add_class_words(store, members[present[q]], k[q], present[q], options, words, theta, word_class);
   }
   return detail::finish_vocabulary<T>(store.dimension(), std::move(words), std::move(theta), std::move(word_class),
-                                      classes.class_count, classes.non_paired_class, options.penalty);
+                                      classes.class_count, classes.non_paired_class, options, &classes);
 }
 
 /// The baseline: plain k-means of every descriptor in the store into options.words words (capped at the number of
@@ -216,7 +232,7 @@ requires std::is_floating_point_v<T> Vocabulary<T> build_kmeans_vocabulary(const
   detail::add_class_words(store, std::span<const std::size_t>(all), std::min(options.words, store.size()), 0, options,
                           words, theta, word_class);
   return detail::finish_vocabulary<T>(store.dimension(), std::move(words), std::move(theta), std::move(word_class), 1,
-                                      SetClasses::no_class, options.penalty);
+                                      SetClasses::no_class, options, nullptr);
 }
 
 }  // namespace cairn
