@@ -7,5 +7,6 @@
 #include "cairn/vocab/classes.hpp"
 #include "cairn/vocab/distance.hpp"
 #include "cairn/vocab/features.hpp"
+#include "cairn/vocab/measures.hpp"
 #include "cairn/vocab/persistence.hpp"
 #include "cairn/vocab/vocabulary.hpp"
