@@ -7,10 +7,12 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <iomanip>
 #include <iostream>
 #include <limits>
 #include <map>
 #include <memory>
+#include <sstream>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -466,6 +468,11 @@ const cairn::cli::RegisterCommand registration{
 const cairn::cli::RegisterDemo demo{
     46, "Vocabulary: classes and words of tracked key-points from a ceiling camera (Rituerto et al.)",
     [](cairn::cli::DemoContext& ctx) {
+      const auto fmt = [](double v) {
+        std::ostringstream out;
+        out << std::fixed << std::setprecision(2) << v;
+        return out.str();
+      };
       const auto world = cairn::make_ceiling_world({.seed = 1});
       const auto train = cairn::make_ceiling_camera_sequence(world, {.waypoints = 8, .seed = 2});
       const auto test = cairn::make_ceiling_camera_sequence(world, {.waypoints = 8, .seed = 3});
@@ -499,8 +506,8 @@ const cairn::cli::RegisterDemo demo{
       const auto over_words = cairn::object_entropy(test.object, words, {.categories = vocabulary.size()});
       const auto over_baseline = cairn::object_entropy(test.object, baseline_words, {.categories = baseline.size()});
       ctx.out << "normalized entropy of the objects (0 = each object in one class or word): over classes "
-              << over_classes.mean << ", over words " << over_words.mean << "; plain k-means of " << baseline.size()
-              << " words: " << over_baseline.mean << "\n";
+              << fmt(over_classes.mean) << ", over words " << fmt(over_words.mean) << "; plain k-means of "
+              << baseline.size() << " words: " << fmt(over_baseline.mean) << "\n";
       std::vector<cairn::cluster_label> train_classes(store.size());
       for (std::size_t s = 0; s < store.set_count(); ++s) {
         for (std::size_t f = store.offsets()[s]; f < store.offsets()[s + 1]; ++f) {
@@ -516,7 +523,7 @@ const cairn::cli::RegisterDemo demo{
       ctx.out << "objects through representative classes (th_R 50 %, th_M 0.2):";
       for (const auto& o : labelling.objects) {
         ctx.out << " " << cairn::ceiling_object_name(static_cast<cairn::CeilingObjectKind>(o.object)) << " P "
-                << o.precision << " R " << o.recall << ";";
+                << fmt(o.precision) << " R " << fmt(o.recall) << ";";
       }
       ctx.out << "\n";
       const std::string features = cairn::cli::output_path(ctx.output_dir, "vocab_features.csv");
