@@ -267,3 +267,35 @@ TEST_CASE("set distances: bad input", "[vocab][distance]") {
   options.penalty.a = -2.0;
   CHECK_THROWS_AS(cairn::set_distance_matrix(store, options), cairn::invalid_input);
 }
+
+TEST_CASE("the penalty's exp is within 2 ulp of std::exp, and every kernel copy computes the same f",
+          "[vocab][distance]") {
+  double worst = 0;
+  for (double y = -708.0; y <= 709.0; y += 0.0137) {
+    const double e = std::exp(y);
+    worst = std::max(worst, std::fabs(cairn::detail::exp_polynomial(y) - e) / e);
+  }
+  CHECK(worst < 4.5e-16);
+  CHECK(cairn::detail::exp_polynomial(0.0) == 1.0);
+  CHECK(cairn::detail::exp_polynomial(-1000.0) == cairn::detail::exp_polynomial(-708.0));  // clamped
+  CHECK(std::isfinite(cairn::detail::exp_polynomial(1000.0)));
+  std::vector<float> squared(100);
+  std::vector<double> angle(100), reference(100), out(100);
+  for (std::size_t c = 0; c < 100; ++c) {
+    squared[c] = static_cast<float>(c) * 0.25f;
+    angle[c] = static_cast<double>(c) * 0.06;
+  }
+  const cairn::AltitudePenalty f;
+  cairn::detail::penalised_squared_row<float>(cairn::detail::kernel_isa::scalar, squared.data(), angle.data(), 100, 2.0,
+                                              f, reference.data());
+  for (std::size_t c = 0; c < 100; ++c) {
+    const double expected = static_cast<double>(squared[c]) * f(cairn::detail::angle_gap(2.0, angle[c])) *
+                            f(cairn::detail::angle_gap(2.0, angle[c]));
+    REQUIRE(reference[c] == Approx(expected).epsilon(1e-14));
+  }
+  for (const auto isa : isas()) {
+    cairn::detail::penalised_squared_row<float>(isa, squared.data(), angle.data(), 100, 2.0, f, out.data());
+    INFO(cairn::detail::kernel_isa_name(isa));
+    REQUIRE(out == reference);  // the same bits on every copy
+  }
+}

@@ -80,8 +80,7 @@ class WordSearch {
                                 [&](std::size_t w, std::size_t k) {
                                   return vocabulary.words(static_cast<Eigen::Index>(w), static_cast<Eigen::Index>(k));
                                 })),
-        panels_(block_count(words_, centre_lanes)),
-        bound_(vocabulary.penalty) {
+        panels_(block_count(words_, centre_lanes)) {
     angle_.resize(words_);
     for (std::size_t w = 0; w < words_; ++w) angle_[w] = reduce_angle(vocabulary.theta[w]);
   }
@@ -91,33 +90,21 @@ class WordSearch {
               WordAssignment* out) const {
     const std::size_t stride = panels_ * centre_lanes;
     squared_distances_to_centres<T>(isa_, rows, count, d_, packed_.data(), 0, panels_, squared, stride);
-    const AltitudePenalty& penalty = vocabulary_->penalty;
+    std::vector<double> values(words_);
     for (std::size_t r = 0; r < count; ++r) {
-      const T* s = squared + r * stride;
+      penalised_squared_row<T>(isa_, squared + r * stride, angle_.data(), words_, angle[r], vocabulary_->penalty,
+                               values.data());
       double best = std::numeric_limits<double>::infinity();
       std::size_t best_word = no_word;
-      const double theta = angle[r];
       for (std::size_t w = 0; w < words_; ++w) {
-        const auto root = static_cast<double>(std::sqrt(s[w]));
-        if (!penalty.enabled) {
-          if (root < best) {
-            best = root;
-            best_word = w;
-          }
-          continue;
-        }
-        const double x = angle_gap(theta, angle_[w]);
-        if (root * bound_(x) < best) {
-          const double v = root * penalty(x);
-          if (v < best) {
-            best = v;
-            best_word = w;
-          }
+        if (values[w] < best) {  // strict: ties go to the lower word
+          best = values[w];
+          best_word = w;
         }
       }
       out[r].nearest = best_word;
-      out[r].distance = best;
-      out[r].word = best < threshold ? best_word : no_word;
+      out[r].distance = std::sqrt(best);
+      out[r].word = out[r].distance < threshold ? best_word : no_word;
     }
   }
 
@@ -131,7 +118,6 @@ class WordSearch {
   std::size_t d_;
   std::vector<T> packed_;
   std::size_t panels_;
-  PenaltyBound bound_;
   std::vector<double> angle_;
 };
 
@@ -171,7 +157,7 @@ std::vector<WordAssignment> assign_view(const Vocabulary<T>& vocabulary, const V
 /// altitude theta[i] goes to the word w minimising d = ‖descriptor − word_w‖ · f(|θ_i − θ_w|) (f the vocabulary's
 /// penalty; ties to the lower word), assigned when that least d < options.match_threshold.
 /// The squared descriptor distances come from the SIMD kernel chosen at run time (core/detail/nearest_centre.hpp);
-/// f is evaluated exactly only where a tabulated lower bound of it could beat the current least.
+/// f is applied to every feature–word pair in one vectorised pass (docs/vocab.md, "Computing the distances").
 /// Complexity O(n·W·d). Deterministic: identical for any thread count (and to assign_word). Thread safety: reentrant.
 /// Throws cairn::invalid_input for a vocabulary without words, descriptors of another dimension than the words',
 /// non-finite coordinates or θ, theta of another size, or a NaN or negative threshold.

@@ -145,12 +145,11 @@ Eigen::MatrixXd symmetrise(const Eigen::MatrixBase<Derived>& distances, Symmetri
 /// Fast path: float or double descriptors under cairn::Euclidean — the squared descriptor distances of a block of
 /// sets against another come from the SIMD kernel chosen at run time for this CPU (core/detail/nearest_centre.hpp),
 /// then one pass takes the square root, applies f per pair and keeps the least value per feature in both directions.
-/// f is evaluated exactly only where a tabulated lower bound of it could beat the current least. Any other metric
-/// or scalar (binary descriptors under Hamming): one metric call per pair of features.
-/// Complexity O(n²·d) for n features (each unordered pair of features once on the fast path), O(m²) memory.
-/// Deterministic: identical for any thread count. Thread safety: reentrant; the metric is called concurrently.
-/// Throws cairn::invalid_input for an empty store, a bad penalty, a negative thread count, or an unknown
-/// symmetrisation.
+/// f is applied to every pair in one vectorised pass per row (docs/vocab.md, "Computing the distances"). Any other
+/// metric or scalar (binary descriptors under Hamming): one metric call per pair of features. Complexity O(n²·d) for n
+/// features (each unordered pair of features once on the fast path), O(m²) memory. Deterministic: identical for any
+/// thread count. Thread safety: reentrant; the metric is called concurrently. Throws cairn::invalid_input for an empty
+/// store, a bad penalty, a negative thread count, or an unknown symmetrisation.
 template <DescriptorScalar T, class Metric = default_descriptor_metric<T>>
 Eigen::MatrixXd set_distance_matrix(const FeatureStore<T>& store, const SetDistanceOptions& options = {},
                                     Metric metric = {}) {

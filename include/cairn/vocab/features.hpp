@@ -85,7 +85,6 @@ class FeatureStore {
         detail::throw_invalid(function, "theta[" + std::to_string(i) + "]", angle, "must be finite");
       }
     }
-    descriptors_.reserve(descriptors_.size() + n * dimension_);
     for (std::size_t i = 0; i < n; ++i) {
       for (std::size_t k = 0; k < dimension_; ++k) descriptors_.push_back(static_cast<T>(view.coordinate(i, k)));
     }

@@ -17,40 +17,10 @@
 #include "cairn/core/detail/nearest_centre.hpp"
 #include "cairn/core/parallel.hpp"
 #include "cairn/vocab/altitude.hpp"
+#include "cairn/vocab/detail/penalised_rows.hpp"
 #include "cairn/vocab/features.hpp"
 
 namespace cairn::detail {
-
-/// A lower bound of f on [0, π] by buckets: bound(x) ≤ f(x) for every x the distance code produces. f is monotone
-/// (f′(x) = a·b·c·e^{cx}·exp(b·e^{cx}) keeps one sign), so its least value over an interval is at an end; each bucket
-/// takes the least over itself and both neighbours (so an index one off by rounding stays a bound), shrunk by a
-/// relative 10⁻⁹ for the rounding of exp.
-class PenaltyBound {
- public:
-  static constexpr std::size_t buckets = 1024;
-
-  explicit PenaltyBound(const AltitudePenalty& penalty) noexcept {
-    const double h = std::numbers::pi / static_cast<double>(buckets);
-    for (std::size_t b = 0; b < buckets; ++b) {
-      const double lo = b == 0 ? 0.0 : static_cast<double>(b - 1) * h;
-      const double hi = std::min(std::numbers::pi, static_cast<double>(b + 2) * h);
-      const double least = std::min(penalty(lo), penalty(hi));
-      bound_[b] = std::max(0.0, least * (1.0 - 1e-9));
-    }
-    // x can exceed π by rounding, where f is (by monotonicity) at least its value at π minus that rounding
-    bound_[buckets - 1] = std::min(bound_[buckets - 1], std::max(0.0, penalty(std::numbers::pi) * (1.0 - 1e-9)));
-  }
-
-  [[nodiscard]] double operator()(double x) const noexcept {
-    auto b = static_cast<std::size_t>(x * scale);
-    if (b >= buckets) b = buckets - 1;
-    return bound_[b];
-  }
-
- private:
-  static constexpr double scale = static_cast<double>(buckets) / std::numbers::pi;
-  std::array<double, buckets> bound_{};
-};
 
 /// D(set_i, set_j) by the definition: one metric call per pair, the mean summed in feature order.
 template <class T, class Metric>
@@ -114,8 +84,6 @@ Eigen::MatrixXd set_distances_euclidean(const FeatureStore<T>& store, const Alti
       pack_centres<T>(n, d, [&](std::size_t f, std::size_t k) { return store.descriptor_data(f)[k]; });
   std::vector<double> angle(n);
   for (std::size_t f = 0; f < n; ++f) angle[f] = reduce_angle(store.theta(f));
-  const PenaltyBound bound(penalty);
-  const bool penalised = penalty.enabled;
 
   // chunks: sets [chunk[q], chunk[q + 1])
   std::vector<std::size_t> chunk{0};
@@ -145,6 +113,7 @@ Eigen::MatrixXd set_distances_euclidean(const FeatureStore<T>& store, const Alti
         std::vector<const T*> rows(set_row_block);
         std::vector<double> column_best(fj1 - fj0, std::numeric_limits<double>::infinity());
         std::vector<double> row_sum(sj1 - sj0, 0.0);
+        std::vector<double> values(fj1 - fj0);
         std::size_t set_i = si0;
         for (std::size_t r0 = fi0; r0 < fi1; r0 += set_row_block) {
           const std::size_t r1 = std::min(fi1, r0 + set_row_block);
@@ -153,33 +122,23 @@ Eigen::MatrixXd set_distances_euclidean(const FeatureStore<T>& store, const Alti
           while (set_i < si1 && offsets[set_i] < r1) {
             const std::size_t a0 = std::max(r0, offsets[set_i]), a1 = std::min(r1, offsets[set_i + 1]);
             const std::size_t first_j = ci == cj ? set_i + 1 : sj0;
-            for (std::size_t j = first_j; j < sj1; ++j) {
-              const std::size_t c0 = offsets[j], c1 = offsets[j + 1];
-              double* best_c = column_best.data() + (c0 - fj0);
-              double& sum = row_sum[j - sj0];  // summed row by row, in feature order (as the definition)
-              for (std::size_t r = a0; r < a1; ++r) {
-                const T* s = squared.data() + (r - r0) * stride + (c0 - column0);
-                const double theta_r = angle[r];
+            for (std::size_t r = a0; r < a1; ++r) {
+              // d² of row r against every column of the sets first_j … sj1 − 1, then the least per set and per column
+              const std::size_t cf = offsets[first_j];
+              if (cf < fj1) {
+                penalised_squared_row<T>(isa, squared.data() + (r - r0) * stride + (cf - column0), angle.data() + cf,
+                                         fj1 - cf, angle[r], penalty, values.data());
+              }
+              for (std::size_t j = first_j; j < sj1; ++j) {
+                const std::size_t c0 = offsets[j], c1 = offsets[j + 1];
+                const double* v = values.data() + (c0 - cf);
+                double* best_c = column_best.data() + (c0 - fj0);
                 double best_r = std::numeric_limits<double>::infinity();
-                if (penalised) {
-                  for (std::size_t c = 0; c < c1 - c0; ++c) {
-                    const auto root = static_cast<double>(std::sqrt(s[c]));
-                    const double x = angle_gap(theta_r, angle[c0 + c]);
-                    const double low = root * bound(x);
-                    if (low < best_r || low < best_c[c]) {
-                      const double v = root * penalty(x);
-                      best_r = std::min(best_r, v);
-                      best_c[c] = std::min(best_c[c], v);
-                    }
-                  }
-                } else {
-                  for (std::size_t c = 0; c < c1 - c0; ++c) {
-                    const auto v = static_cast<double>(std::sqrt(s[c]));
-                    best_r = std::min(best_r, v);
-                    best_c[c] = std::min(best_c[c], v);
-                  }
+                for (std::size_t c = 0; c < c1 - c0; ++c) {
+                  best_r = std::min(best_r, v[c]);
+                  best_c[c] = std::min(best_c[c], v[c]);
                 }
-                sum += best_r;
+                row_sum[j - sj0] += std::sqrt(best_r);  // summed row by row, in feature order (as the definition)
               }
             }
             if (offsets[set_i + 1] > r1) break;  // the set goes on in the next row block
@@ -189,7 +148,7 @@ Eigen::MatrixXd set_distances_euclidean(const FeatureStore<T>& store, const Alti
               const std::size_t c0 = offsets[j], c1 = offsets[j + 1];
               double column_sum = 0.0;
               for (std::size_t c = c0; c < c1; ++c) {
-                column_sum += column_best[c - fj0];
+                column_sum += std::sqrt(column_best[c - fj0]);
                 column_best[c - fj0] = std::numeric_limits<double>::infinity();
               }
               out(static_cast<Eigen::Index>(set_i), static_cast<Eigen::Index>(j)) = row_sum[j - sj0] / ni;
