@@ -130,7 +130,7 @@ struct Built {
 
 cairn::SetClassOptions class_options() {
   cairn::SetClassOptions o;
-  o.epsilon = 0.5;
+  o.epsilon = 2.0;  // sets of one object are ≈ 1 apart, of two objects ≈ 4.6 (the 0.05 noise, 128 dimensions)
   o.min_points = 3;
   return o;
 }

@@ -67,7 +67,7 @@ CAIRN_DETAIL_VOCAB_INLINE double angle_gap(double reduced_1, double reduced_2) n
 
 /// The altitude penalty f(x) = 1 + a·exp(b·exp(c·x)) of an angle difference x ∈ [0, π] (a Gompertz curve). With the
 /// defaults (the paper's a = 4, b = −7.5, c = −10) f rises monotonically from f(0) = 1 + 4·e^−7.5 ≈ 1.0022 to 5 as
-/// x grows (f(0.5) ≈ 4.81, f(π) = 5 − 3·10⁻¹² ≈ 5): features seen from altitudes more than about 0.3 rad apart count
+/// x grows (f(0.5) ≈ 4.80, f(π) = 5 − 7·10⁻¹³): features seen from altitudes more than about 0.3 rad apart count
 /// as up to five times further apart. enabled = false makes f ≡ 1 (descriptor distance alone).
 struct AltitudePenalty {
   double a = 4.0;
