@@ -100,6 +100,15 @@ inline io::OutputFile open_output(const std::string& path, const std::string& wh
   return io::OutputFile(path, "cairn", what);
 }
 
+/// Writes a file through `write(stream)` (a library's save to a stream, say) with open_output: never over an
+/// input, replaced only when complete.
+template <class Write>
+void write_output(const std::string& path, Write&& write, const std::string& what = "--output") {
+  auto out = open_output(path, what);
+  write(static_cast<std::ostream&>(out));
+  out.commit();
+}
+
 /// Writes `plot` to `path` like open_output does (never over an input, replaced only when complete).
 inline void write_plot(const io::SvgPlot& plot, const std::string& path, const std::string& what = "--plot") {
   auto out = open_output(path, what);

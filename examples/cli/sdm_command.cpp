@@ -102,14 +102,6 @@ std::vector<double> table_row(const cairn::io::CsvTable& table, std::size_t r) {
           table.values.begin() + static_cast<std::ptrdiff_t>((r + 1) * table.cols)};
 }
 
-/// Writes a memory file through `save(stream)` with cairn::cli::open_output: replaced only when complete.
-template <class Save>
-void save_file(const std::string& path, Save&& save) {
-  auto out = cairn::cli::open_output(path);
-  save(static_cast<std::ostream&>(out));
-  out.commit();
-}
-
 void write_rows(const std::string& path, const std::vector<std::vector<double>>& rows) {
   auto out = cairn::cli::open_output(path);
   for (const auto& row : rows) {
@@ -201,7 +193,7 @@ void store_binary(const StoreOptions& o, const cairn::io::CsvTable& table, const
     Progress progress(rows.size());
     memory.store(rows, cairn::Threads{}, [&](std::size_t done) { progress.step(done); });
     for (const auto& row : rows) active += static_cast<double>(memory.memory().activate(row).size());
-    save_file(o.output, [&](std::ostream& out) { cairn::save_sdm(out, memory, metadata.dump()); });
+    cairn::cli::write_output(o.output, [&](std::ostream& out) { cairn::save_sdm(out, memory, metadata.dump()); });
   } else {
     cairn::SparseDistributedMemory<Counter> memory(p);
     Progress progress(rows.size());
@@ -209,7 +201,7 @@ void store_binary(const StoreOptions& o, const cairn::io::CsvTable& table, const
       active += static_cast<double>(memory.write(rows[r], rows[r]).size());
       progress.step(r + 1);
     }
-    save_file(o.output, [&](std::ostream& out) { cairn::save_sdm(out, memory, metadata.dump()); });
+    cairn::cli::write_output(o.output, [&](std::ostream& out) { cairn::save_sdm(out, memory, metadata.dump()); });
   }
   cairn::cli::print_json({{"rows", rows.size()},
                           {"bits", p.address_bits},
@@ -247,7 +239,8 @@ void run_store(const StoreOptions& o) {
       metadata["views"] = route.views();
       metadata["ends"] = route.ends();
       writes = route.memory().writes();
-      save_file(o.output, [&](std::ostream& out) { cairn::save_arithmetic_sdm(out, route.memory(), metadata.dump()); });
+      cairn::cli::write_output(
+          o.output, [&](std::ostream& out) { cairn::save_arithmetic_sdm(out, route.memory(), metadata.dump()); });
     } else {
       cairn::ArithmeticSparseDistributedMemory memory(p);
       Progress progress(rows.size());
@@ -256,7 +249,8 @@ void run_store(const StoreOptions& o) {
         progress.step(r + 1);
       }
       writes = memory.writes();
-      save_file(o.output, [&](std::ostream& out) { cairn::save_arithmetic_sdm(out, memory, metadata.dump()); });
+      cairn::cli::write_output(o.output,
+                               [&](std::ostream& out) { cairn::save_arithmetic_sdm(out, memory, metadata.dump()); });
     }
     cairn::cli::print_json({{"rows", table.rows},
                             {"values", table.cols},
@@ -604,7 +598,7 @@ const cairn::cli::RegisterDemo demo{
       ctx.out << "followed from view 5 with 10 flipped bits: " << result.steps() << " steps, stopped at view "
               << result.matched.back() << " (" << stop_name(result.stop) << ")\n";
       const std::string path = cairn::cli::output_path(ctx.output_dir, "sdm_route.sdm");
-      save_file(path, [&](std::ostream& out) {
+      cairn::cli::write_output(path, [&](std::ostream& out) {
         cairn::save_sdm(out, memory, Encoding{"gray", 8, 16}.to_json().dump());
       });
       ctx.out << "memory saved to " << path << " (" << cairn::read_sdm_info(path).views << " views)\n";

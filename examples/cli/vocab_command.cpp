@@ -130,7 +130,7 @@ void run_distances(const DistancesCliOptions& o) {
       writer.row_values(row);
     }
     writer.flush();
-    if (!out) cairn::throw_invalid_input(command, "--output", "\"" + o.output + "\"", "could not be written");
+    out.commit();
   }
   double lo = std::numeric_limits<double>::infinity(), hi = 0, sum = 0;
   std::size_t pairs = 0;
@@ -231,7 +231,7 @@ void run_build(const BuildCliOptions& o) {
                                      ? std::size_t{0}
                                      : classes.sets_per_class[classes.non_paired_class];
   }
-  cairn::save_vocabulary(o.output, vocabulary);
+  cairn::cli::write_output(o.output, [&](std::ostream& out) { cairn::save_vocabulary(out, vocabulary); });
   summary.update(vocabulary_json(vocabulary));
   summary["features"] = store.size();
   summary["sets"] = store.set_count();
@@ -286,10 +286,10 @@ void run_assign(const AssignCliOptions& o) {
       writer.end_row();
     }
     writer.flush();
-    if (!out) cairn::throw_invalid_input(command, "--output", "\"" + o.output + "\"", "could not be written");
+    out.commit();
   }
   if (!o.histograms.empty()) {
-    auto out = cairn::cli::open_output(o.histograms);
+    auto out = cairn::cli::open_output(o.histograms, "--histograms");
     cairn::io::CsvWriter writer(out);
     if (o.sparse) {
       writer.header({"row", "word", "count"});
@@ -310,7 +310,7 @@ void run_assign(const AssignCliOptions& o) {
       }
     }
     writer.flush();
-    if (!out) cairn::throw_invalid_input(command, "--histograms", "\"" + o.histograms + "\"", "could not be written");
+    out.commit();
   }
   json summary{{"features", assignments.size()},
                {"assigned", assigned},
@@ -366,7 +366,7 @@ void write_feature_table(const std::string& path, const cairn::CeilingCameraSequ
     writer.end_row();
   }
   writer.flush();
-  if (!out) cairn::throw_invalid_input(command, "--output", "\"" + path + "\"", "could not be written");
+  out.commit();
 }
 
 void run_generate(const GenerateCliOptions& o) {
@@ -375,7 +375,7 @@ void run_generate(const GenerateCliOptions& o) {
   const auto s = cairn::make_ceiling_camera_sequence(world, {.waypoints = o.waypoints, .seed = o.seed});
   write_feature_table(o.output, s, command, o.image_column);
   if (!o.truth.empty()) {
-    auto out = cairn::cli::open_output(o.truth);
+    auto out = cairn::cli::open_output(o.truth, "--truth");
     cairn::io::CsvWriter writer(out);
     writer.header({"row", "frame", "object", "instance", "kind"});
     for (std::size_t i = 0; i < s.theta.size(); ++i) {
@@ -389,7 +389,7 @@ void run_generate(const GenerateCliOptions& o) {
       writer.end_row();
     }
     writer.flush();
-    if (!out) cairn::throw_invalid_input(command, "--truth", "\"" + o.truth + "\"", "could not be written");
+    out.commit();
   }
   cairn::cli::print_json({{"frames", s.frames()},
                           {"sets", s.sets()},
