@@ -3,6 +3,7 @@
 // span inputs, and bad input.
 #include <cairn/reinforce/network.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -165,4 +166,31 @@ TEST_CASE("bad shapes and inputs are rejected naming the value", "[reinforce][ne
         "cairn::BernoulliNetwork::unit_weights: unit = 23: must be < unit_count() = 23");
   CHECK(invalid_input_message([&] { net.randomize(rng, -1.0); }) ==
         "cairn::BernoulliNetwork::randomize: scale = -1: must be finite and >= 0");
+}
+
+TEST_CASE("the logistic kernel agrees with 1 / (1 + std::exp(-s)) to a few ulp, and saturates safely",
+          "[reinforce][network]") {
+  double worst = 0.0;
+  for (int i = -80000; i <= 80000; ++i) {
+    const double s = i * 1e-3 + 1e-4;  // [−80, 80], off the grid of integers
+    const double reference = 1.0 / (1.0 + std::exp(-s));
+    const double p = cairn::detail::logistic(s);
+    worst = std::max(worst, std::abs(p - reference) / reference);
+  }
+  INFO("largest relative difference " << worst);
+  CHECK(worst < 8 * std::numeric_limits<double>::epsilon());
+  CHECK(cairn::detail::logistic(0.0) == 0.5);
+  CHECK(cairn::detail::logistic(-0.0) == 0.5);
+  CHECK(cairn::detail::logistic(800.0) == 1.0);
+  CHECK(cairn::detail::logistic(1e300) == 1.0);
+  const double tiny = cairn::detail::logistic(-1e300);
+  CHECK(tiny > 0.0);
+  CHECK(tiny < 1e-300);
+  CHECK(cairn::detail::logistic(-700.0) == Approx(std::exp(-700.0)).epsilon(1e-14));
+  // A whole layer at once (the vectorised loop) gives the same values as one at a time.
+  std::vector<double> layer = {-3.0, -0.5, 0.0, 0.25, 2.0, 7.5, -40.0, 13.0, 1e-9};
+  std::vector<double> expected;
+  for (double s : layer) expected.push_back(cairn::detail::logistic(s));
+  cairn::detail::logistic_in_place(layer.data(), layer.size());
+  CHECK(layer == expected);
 }

@@ -16,6 +16,7 @@
 
 #include "cairn/core/error.hpp"
 #include "cairn/core/random.hpp"
+#include "cairn/reinforce/detail/unit_kernels.hpp"
 
 namespace cairn {
 
@@ -59,11 +60,6 @@ struct NetworkActivity {
            output_probability.size() == shape.outputs && output.size() == shape.outputs;
   }
 };
-
-namespace detail {
-/// Logistic function 1 / (1 + e^−s), the squashing function of a Bernoulli semilinear unit.
-[[nodiscard]] inline double logistic(double s) noexcept { return 1.0 / (1.0 + std::exp(-s)); }
-}  // namespace detail
 
 /// A layered network of Bernoulli semilinear units (one hidden layer, configurable feeds).
 ///
@@ -228,32 +224,56 @@ class BernoulliNetwork {
     }
   }
 
+  // Net inputs of a layer first, then its logistic (one vectorised loop), then the choices in unit order.
   template <class Choose>
   void run(NetworkActivity& activity, Choose&& choose) const {
     const std::size_t n_in = shape_.inputs;
     const std::size_t n_hidden = shape_.hidden;
+    const std::size_t n_out = shape_.outputs;
     const double* x = activity.input.data();
     const double* w = weights_.data();
-    for (std::size_t h = 0; h < n_hidden; ++h, w += n_in + 1) {
-      double s = w[n_in];
-      for (std::size_t j = 0; j < n_in; ++j) s += w[j] * x[j];
-      const double p = detail::logistic(s);
-      activity.hidden_probability[h] = p;
-      activity.hidden[h] = choose(h, p) ? 1 : 0;
-    }
+    double* hidden_p = activity.hidden_probability.data();
+    detail::with_fixed_size(n_in, [&](auto n_fixed) {
+      detail::with_unit_inputs(
+          n_fixed, [x](std::size_t j) { return x[j]; },
+          [&](auto n, auto z) {
+            const double* row = w;
+            for (std::size_t h = 0; h < n_hidden; ++h, row += n + 1) {
+              double s = 0.0;
+              for (std::size_t j = 0; j < n + 1; ++j) s += row[j] * z(j);  // weights, then the bias
+              hidden_p[h] = s;
+            }
+          });
+    });
+    detail::logistic_in_place(hidden_p, n_hidden);
+    for (std::size_t h = 0; h < n_hidden; ++h) activity.hidden[h] = choose(h, hidden_p[h]) ? 1 : 0;
+
+    w += n_hidden * (n_in + 1);
     const std::size_t fan_in = shape_.output_fan_in();
     const bool direct = shape_.input_to_output;
     const std::uint8_t* y_hidden = activity.hidden.data();
-    for (std::size_t k = 0; k < shape_.outputs; ++k, w += fan_in + 1) {
-      double s = w[fan_in];
-      for (std::size_t h = 0; h < n_hidden; ++h) s += y_hidden[h] != 0 ? w[h] : 0.0;
-      if (direct) {
-        for (std::size_t j = 0; j < n_in; ++j) s += w[n_hidden + j] * x[j];
-      }
-      const double p = detail::logistic(s);
-      activity.output_probability[k] = p;
-      activity.output[k] = choose(n_hidden + k, p) ? 1 : 0;
-    }
+    double* output_p = activity.output_probability.data();
+    // The hidden outputs enter as 0/1 doubles (multiplied, not branched on: no unpredictable branches).
+    detail::with_fixed_size(n_hidden, [&](auto n_fixed) {
+      detail::with_unit_inputs(
+          n_fixed, [y_hidden](std::size_t h) { return y_hidden[h] != 0; },
+          [&](auto n, auto z) {
+            const double* row = w;
+            for (std::size_t k = 0; k < n_out; ++k, row += fan_in + 1) {
+              double s = 0.0;
+              if (direct) {
+                for (std::size_t h = 0; h < n; ++h) s += row[h] * z(h);
+                for (std::size_t j = 0; j < n_in; ++j) s += row[n + j] * x[j];
+                s += row[fan_in];
+              } else {
+                for (std::size_t h = 0; h < n + 1; ++h) s += row[h] * z(h);  // weights, then the bias
+              }
+              output_p[k] = s;
+            }
+          });
+    });
+    detail::logistic_in_place(output_p, n_out);
+    for (std::size_t k = 0; k < n_out; ++k) activity.output[k] = choose(n_hidden + k, output_p[k]) ? 1 : 0;
   }
 
   NetworkShape shape_;

@@ -14,6 +14,7 @@
 #include <Eigen/Core>
 
 #include "cairn/core/error.hpp"
+#include "cairn/reinforce/detail/unit_kernels.hpp"
 #include "cairn/reinforce/network.hpp"
 
 namespace cairn {
@@ -88,6 +89,7 @@ class ReinforceLearner {
   void reset_traces() {
     reward_trace_ = options_.initial_reward_trace;
     output_trace_.assign(network_.unit_count(), options_.initial_output_trace);
+    eligibility_.assign(network_.unit_count(), 0.0);
     updates_ = 0;
   }
 
@@ -138,15 +140,11 @@ class ReinforceLearner {
     if (!(reward >= 0.0 && reward <= 1.0)) detail::throw_invalid(function, "reward", reward, "must be in [0, 1]");
   }
 
-  // One unit's row: w_j += g x_j − δ w_j for its fan-in, then the bias (x = 1).
-  static void update_row(double* w, const double* x, std::size_t n, double g, double keep) noexcept {
-    for (std::size_t j = 0; j < n; ++j) w[j] = keep * w[j] + g * x[j];
-  }
-
   void apply(const NetworkActivity& activity, double reward) noexcept {
     const NetworkShape& shape = network_.shape();
     const std::size_t n_in = shape.inputs;
     const std::size_t n_hidden = shape.hidden;
+    const std::size_t n_out = shape.outputs;
     const std::size_t fan_in = shape.output_fan_in();
     const bool williams = options_.rule == ReinforceRule::williams;
     const double factor = options_.learning_rate * (reward - reward_trace_);
@@ -154,28 +152,55 @@ class ReinforceLearner {
     const double* x = activity.input.data();
     double* w = network_.weights().data();
     double* trace = output_trace_.data();
-    for (std::size_t h = 0; h < n_hidden; ++h, w += n_in + 1) {
-      const double y = activity.hidden[h] != 0 ? 1.0 : 0.0;
-      const double g = factor * (y - (williams ? activity.hidden_probability[h] : trace[h]));
-      update_row(w, x, n_in, g, keep);
-      w[n_in] = keep * w[n_in] + g;
+    // g_u = α (r − r̄) e_u for every unit first (e_u = y_u − p_u, or y_u − ȳ_u), into the learner's scratch.
+    double* g = eligibility_.data();
+    const double* p_hidden = williams ? activity.hidden_probability.data() : trace;
+    const double* p_output = williams ? activity.output_probability.data() : trace + n_hidden;
+    for (std::size_t h = 0; h < n_hidden; ++h) {
+      g[h] = factor * (static_cast<double>(activity.hidden[h] != 0) - p_hidden[h]);
     }
-    const std::uint8_t* y_hidden = activity.hidden.data();
+    for (std::size_t k = 0; k < n_out; ++k) {
+      g[n_hidden + k] = factor * (static_cast<double>(activity.output[k] != 0) - p_output[k]);
+    }
+    // Each row: w_j = (1 − δ) w_j + g_u z_j over the unit's inputs z, the bias's z being 1.
+    detail::with_fixed_size(n_in, [&](auto n_fixed) {
+      detail::with_unit_inputs(
+          n_fixed, [x](std::size_t j) { return x[j]; },
+          [&](auto n, auto z) {
+            double* row = w;
+            for (std::size_t h = 0; h < n_hidden; ++h, row += n + 1) {
+              const double gh = g[h];
+              for (std::size_t j = 0; j < n + 1; ++j) row[j] = keep * row[j] + gh * z(j);
+            }
+          });
+    });
+    w += n_hidden * (n_in + 1);
     const bool direct = shape.input_to_output;
-    for (std::size_t k = 0; k < shape.outputs; ++k, w += fan_in + 1) {
-      const double y = activity.output[k] != 0 ? 1.0 : 0.0;
-      const double g = factor * (y - (williams ? activity.output_probability[k] : trace[n_hidden + k]));
-      for (std::size_t h = 0; h < n_hidden; ++h) w[h] = keep * w[h] + (y_hidden[h] != 0 ? g : 0.0);
-      if (direct) update_row(w + n_hidden, x, n_in, g, keep);
-      w[fan_in] = keep * w[fan_in] + g;
-    }
+    const std::uint8_t* y_hidden = activity.hidden.data();
+    detail::with_fixed_size(n_hidden, [&](auto n_fixed) {
+      detail::with_unit_inputs(
+          n_fixed, [y_hidden](std::size_t h) { return y_hidden[h] != 0; },
+          [&](auto n, auto z) {
+            double* row = w;
+            for (std::size_t k = 0; k < n_out; ++k, row += fan_in + 1) {
+              const double gk = g[n_hidden + k];
+              if (direct) {
+                for (std::size_t h = 0; h < n; ++h) row[h] = keep * row[h] + gk * z(h);
+                for (std::size_t j = 0; j < n_in; ++j) row[n + j] = keep * row[n + j] + gk * x[j];
+                row[fan_in] = keep * row[fan_in] + gk;
+              } else {
+                for (std::size_t h = 0; h < n + 1; ++h) row[h] = keep * row[h] + gk * z(h);
+              }
+            }
+          });
+    });
     const double gamma = options_.trace_decay;
     reward_trace_ = gamma * reward_trace_ + (1.0 - gamma) * reward;
     for (std::size_t h = 0; h < n_hidden; ++h) {
-      trace[h] = gamma * trace[h] + (1.0 - gamma) * (activity.hidden[h] != 0 ? 1.0 : 0.0);
+      trace[h] = gamma * trace[h] + (1.0 - gamma) * static_cast<double>(activity.hidden[h] != 0);
     }
     for (std::size_t k = 0; k < shape.outputs; ++k) {
-      trace[n_hidden + k] = gamma * trace[n_hidden + k] + (1.0 - gamma) * (activity.output[k] != 0 ? 1.0 : 0.0);
+      trace[n_hidden + k] = gamma * trace[n_hidden + k] + (1.0 - gamma) * static_cast<double>(activity.output[k] != 0);
     }
     ++updates_;
   }
@@ -185,6 +210,7 @@ class ReinforceLearner {
   NetworkActivity activity_;
   double reward_trace_ = 0.0;
   std::vector<double> output_trace_;
+  std::vector<double> eligibility_;  // scratch of apply: α (r − r̄) e_u per unit
   std::size_t updates_ = 0;
 };
 
