@@ -2,6 +2,7 @@
 // of every index (index → bits → index) and of every 20-bit pattern, the three rules, and bad codecs and calls.
 #include <cairn/reinforce/codec.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -147,4 +148,32 @@ TEST_CASE("bad codecs and bad calls are rejected naming the value", "[reinforce]
   std::vector<double> values(3);
   CHECK(invalid_input_message([&] { codec.decode(std::vector<std::uint8_t>(20), values); }) ==
         "cairn::ParameterCodec::decode: values.size() = 3: must equal group_count() = 4");
+}
+
+TEST_CASE("a Gray-coded group: neighbouring indices one bit apart, every index round-trips", "[reinforce][codec]") {
+  ParameterGroup group = ParameterGroup::linear("window", 5, 1.0, 2.0);
+  group.code = cairn::IndexCode::gray;
+  const ParameterCodec codec({ParameterGroup::linear("first", 2, 0.0, 1.0), group}, 8);
+  std::vector<std::uint8_t> previous;
+  for (std::size_t i = 0; i < 32; ++i) {
+    const auto bits = codec.encode(std::vector<std::size_t>{3, i});
+    CHECK(codec.indices(bits) == std::vector<std::size_t>{3, i});
+    CHECK(codec.decode(bits)[1] == 1.0 + 2.0 * static_cast<double>(i));
+    if (!previous.empty()) {
+      int differing = 0;
+      for (std::size_t b = 0; b < bits.size(); ++b) differing += bits[b] != previous[b] ? 1 : 0;
+      CHECK(differing == 1);
+    }
+    previous = bits;
+  }
+  // Index 2 is Gray word 3 = 0b011: the group's first two bits (outputs 2 and 3) set.
+  CHECK(codec.encode(std::vector<std::size_t>{0, 2}) == std::vector<std::uint8_t>{0, 0, 1, 1, 0, 0, 0, 0});
+  // Every 5-bit word decodes to a distinct index.
+  std::vector<int> seen(32, 0);
+  for (std::size_t word = 0; word < 32; ++word) {
+    std::vector<std::uint8_t> bits(8, 0);
+    for (std::size_t b = 0; b < 5; ++b) bits[2 + b] = static_cast<std::uint8_t>((word >> b) & 1U);
+    ++seen[codec.index(bits, 1)];
+  }
+  CHECK(std::count(seen.begin(), seen.end(), 1) == 32);
 }

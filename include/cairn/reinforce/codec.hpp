@@ -22,8 +22,15 @@ enum class CodecRule {
   table,        ///< value = table[i]
 };
 
-/// One parameter: `bits` consecutive output bits read as an index, mapped to a value by `rule`.
-/// Build one with the factories, e.g. ParameterGroup::linear("hsmooth", 5, 1.0, 2.0).
+/// How a group's bits spell its index.
+enum class IndexCode {
+  binary,  ///< the binary numeral, the group's first bit least significant
+  gray,    ///< the reflected Gray code of the index (same bit order): neighbouring indices differ in one bit, so a
+           ///< reward that falls off with the distance to the best index has no local optimum in bit space
+};
+
+/// One parameter: `bits` consecutive output bits read as an index (by `code`), mapped to a value by `rule`.
+/// Build one with the factories, e.g. ParameterGroup::linear("hsmooth", 5, 1.0, 2.0); set `.code` after.
 struct ParameterGroup {
   std::string name;
   std::size_t bits = 5;
@@ -32,19 +39,20 @@ struct ParameterGroup {
   double step = 1.0;
   double shift = 0.0;
   std::vector<double> table;
+  IndexCode code = IndexCode::binary;
 
   /// value = first + step · i.
   [[nodiscard]] static ParameterGroup linear(std::string name, std::size_t bits, double first, double step) {
-    return {std::move(name), bits, CodecRule::linear, first, step, 0.0, {}};
+    return {std::move(name), bits, CodecRule::linear, first, step, 0.0, {}, IndexCode::binary};
   }
   /// value = exp(log_first + log_step · i) + shift.
   [[nodiscard]] static ParameterGroup logarithmic(std::string name, std::size_t bits, double log_first, double log_step,
                                                   double shift = 0.0) {
-    return {std::move(name), bits, CodecRule::logarithmic, log_first, log_step, shift, {}};
+    return {std::move(name), bits, CodecRule::logarithmic, log_first, log_step, shift, {}, IndexCode::binary};
   }
   /// value = values[i]; values.size() must be 2^bits.
   [[nodiscard]] static ParameterGroup from_table(std::string name, std::size_t bits, std::vector<double> values) {
-    return {std::move(name), bits, CodecRule::table, 0.0, 1.0, 0.0, std::move(values)};
+    return {std::move(name), bits, CodecRule::table, 0.0, 1.0, 0.0, std::move(values), IndexCode::binary};
   }
 
   /// Number of indices, 2^bits.
@@ -65,9 +73,10 @@ struct ParameterGroup {
 };
 
 /// Decodes (and encodes) a network's output bits as parameter values. Group g reads the bits
-/// [offset(g), offset(g) + bits_g) of the output vector, groups in order from bit 0, and its index is the binary
-/// numeral with the group's FIRST bit least significant: i = Σ_b y[offset(g) + b] · 2^b. Output bits after the
-/// last group are ignored. Immutable once built: every member may be called concurrently.
+/// [offset(g), offset(g) + bits_g) of the output vector, groups in order from bit 0; with the binary code its
+/// index is the numeral with the group's FIRST bit least significant, i = Σ_b y[offset(g) + b] · 2^b (with the
+/// Gray code, that numeral is the Gray code word of i). Output bits after the last group are ignored. Immutable once
+/// built: every member may be called concurrently.
 class ParameterCodec {
  public:
   /// Codec over `outputs` output bits. Throws cairn::invalid_input when groups is empty, a group has 0 bits or
@@ -168,8 +177,9 @@ class ParameterCodec {
       check_index(function, "indices[" + std::to_string(g) + "]", g, indices[g]);
     }
     for (std::size_t g = 0; g < groups_.size(); ++g) {
+      const std::size_t word = groups_[g].code == IndexCode::gray ? indices[g] ^ (indices[g] >> 1) : indices[g];
       for (std::size_t b = 0; b < groups_[g].bits; ++b) {
-        bits[offsets_[g] + b] = static_cast<std::uint8_t>((indices[g] >> b) & 1U);
+        bits[offsets_[g] + b] = static_cast<std::uint8_t>((word >> b) & 1U);
       }
     }
     for (std::size_t b = bits_; b < outputs_; ++b) bits[b] = 0;
@@ -192,6 +202,9 @@ class ParameterCodec {
     std::size_t index = 0;
     for (std::size_t b = 0; b < groups_[group].bits; ++b) {
       index |= static_cast<std::size_t>(bits[offset + b] != 0 ? 1U : 0U) << b;
+    }
+    if (groups_[group].code == IndexCode::gray) {
+      for (std::size_t shift = 1; shift < groups_[group].bits; shift <<= 1) index ^= index >> shift;
     }
     return index;
   }
