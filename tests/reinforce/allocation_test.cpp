@@ -1,5 +1,6 @@
 // A sample + update of a network, and a learner's step, allocate nothing once the activity is built: counted by
-// replacing the global operator new for this test executable (it forwards to malloc and only counts).
+// replacing the global operator new for this test executable (it forwards to malloc and only counts). Not under
+// AddressSanitizer, whose own operator new/delete pairing check the replacement would trip.
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
@@ -15,6 +16,18 @@
 
 #include "support/catch.hpp"
 
+#if defined(__SANITIZE_ADDRESS__)
+#define CAIRN_REINFORCE_COUNT_ALLOCATIONS 0
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define CAIRN_REINFORCE_COUNT_ALLOCATIONS 0
+#endif
+#endif
+#ifndef CAIRN_REINFORCE_COUNT_ALLOCATIONS
+#define CAIRN_REINFORCE_COUNT_ALLOCATIONS 1
+#endif
+
+#if CAIRN_REINFORCE_COUNT_ALLOCATIONS
 namespace {
 std::size_t g_allocations = 0;
 }
@@ -63,3 +76,4 @@ TEST_CASE("sample, update, step, greedy into an activity and decode do not alloc
     CHECK(total > 0.0);
   }
 }
+#endif  // CAIRN_REINFORCE_COUNT_ALLOCATIONS
