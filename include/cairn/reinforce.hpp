@@ -5,3 +5,5 @@
 #include "cairn/reinforce/codec.hpp"
 #include "cairn/reinforce/network.hpp"
 #include "cairn/reinforce/update.hpp"
+#include "cairn/reinforce/local_learner.hpp"
+#include "cairn/reinforce/baselines.hpp"
