@@ -4,6 +4,11 @@
 // against the same-run reference of the global network (one 4 → 8 → 20 network, 600 sweeps over the 80 scenes).
 // Also: one segmentation with its reward (the cost of a reward call) and the learner alone on a tabulated reward
 // (the cost of partition + sampling + update without the segmenter).
+// GCC 12 with -march=native on AVX-512 reports a false -Wmaybe-uninitialized inside Eigen 3.4's GEMM packing (the PCA's
+// products); the warning is in Eigen, not in cairn.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 #include <benchmark/benchmark.h>
 
 #include <cstddef>
@@ -43,8 +48,7 @@ void BM_LocalLearning(benchmark::State& state) {
   }
   state.counters["regions"] = static_cast<double>(regions);
   state.counters["reward_calls"] = 150.0 * 80.0;
-  state.counters["rewards_per_s"] =
-      benchmark::Counter(150.0 * 80.0, benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["rewards_per_s"] = benchmark::Counter(150.0 * 80.0, benchmark::Counter::kIsIterationInvariantRate);
 }
 BENCHMARK(BM_LocalLearning)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
@@ -58,8 +62,7 @@ void BM_GlobalNetwork(benchmark::State& state) {
     benchmark::DoNotOptimize(model.networks.data());
   }
   state.counters["reward_calls"] = 600.0 * 80.0;
-  state.counters["rewards_per_s"] =
-      benchmark::Counter(600.0 * 80.0, benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["rewards_per_s"] = benchmark::Counter(600.0 * 80.0, benchmark::Counter::kIsIterationInvariantRate);
 }
 BENCHMARK(BM_GlobalNetwork)->Unit(benchmark::kMillisecond)->UseRealTime();
 

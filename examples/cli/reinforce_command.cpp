@@ -106,8 +106,11 @@ void run_train(const TrainCliOptions& o) {
     }
   };
 
-  nlohmann::json summary{{"method", o.method}, {"input", o.input}, {"samples", features.rows()},
-                         {"features", features.cols()}, {"bits", bits}};
+  nlohmann::json summary{{"method", o.method},
+                         {"input", o.input},
+                         {"samples", features.rows()},
+                         {"features", features.cols()},
+                         {"bits", bits}};
   Scores train, test;
   Matrix test_features, test_rewards;
   if (!o.test.empty()) {
@@ -137,19 +140,19 @@ void run_train(const TrainCliOptions& o) {
     }
   };
   if (o.method == "cbl") {
-    const auto model = cairn::train_case_based(
-        features, codec, reward,
-        {.partition = partition, .search = {.exhaustive_limit = std::size_t{1} << 20}, .seed = o.seed,
-         .threads = {o.threads}});
+    const auto model = cairn::train_case_based(features, codec, reward,
+                                               {.partition = partition,
+                                                .search = {.exhaustive_limit = std::size_t{1} << 20},
+                                                .seed = o.seed,
+                                                .threads = {o.threads}});
     finish(model, model.region_count(), 0);
   } else {
     const bool local = o.method == "local";
     const std::size_t sweeps = o.sweeps > 0 ? o.sweeps : (local ? 150 : 600);
     const auto model =
-        local ? cairn::train_local_networks(features, codec, reward,
-                                            {.partition = partition, .sweeps = sweeps, .seed = o.seed,
-                                             .threads = {o.threads}},
-                                            report)
+        local ? cairn::train_local_networks(
+                    features, codec, reward,
+                    {.partition = partition, .sweeps = sweeps, .seed = o.seed, .threads = {o.threads}}, report)
               : cairn::train_global_network(features, codec, reward,
                                             {.components = components, .sweeps = sweeps, .seed = o.seed}, report);
     std::size_t ran = 0;
@@ -161,7 +164,8 @@ void run_train(const TrainCliOptions& o) {
     cairn::io::CsvWriter writer(file);
     writer.header({"index", "choice", "reward"});
     for (std::size_t i = 0; i < train.choices.size(); ++i) {
-      writer.row(i, train.choices[i], rewards(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(train.choices[i])));
+      writer.row(i, train.choices[i],
+                 rewards(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(train.choices[i])));
     }
     writer.flush();
     if (!file) cairn::throw_invalid_input(train_command, "--output", "\"" + o.output + "\"", "could not be written");
@@ -190,9 +194,9 @@ struct DemoCliOptions {
 };
 
 void run_reinforce_demo(const DemoCliOptions& o) {
-  const auto result = reinforce_segmentation::run_experiment(reinforce_segmentation::ExperimentSizes::quick(), o.seed,
-                                                             o.threads,
-                                                             [](const std::string& line) { std::cerr << line << "\n"; });
+  const auto result =
+      reinforce_segmentation::run_experiment(reinforce_segmentation::ExperimentSizes::quick(), o.seed, o.threads,
+                                             [](const std::string& line) { std::cerr << line << "\n"; });
   if (!o.plot.empty()) reinforce_segmentation::write_learning_curves(result, o.plot);
   nlohmann::json summary = experiment_json(result);
   if (!o.plot.empty()) summary["plot"] = o.plot;

@@ -79,9 +79,9 @@ struct ExperimentResult {
   std::vector<cairn::KScore> k_scores;
   std::vector<std::size_t> region_sizes;
   std::vector<std::vector<std::size_t>> region_kinds;  ///< per region, how many training scenes of each kind
-  std::vector<double> local_curve;   ///< per sweep: mean over regions of the sweep's mean reward
-  std::vector<double> global_curve;  ///< per sweep: the global network's mean reward
-  double explained_variance = 0.0;   ///< share of the features' variance in the 4 components
+  std::vector<double> local_curve;                     ///< per sweep: mean over regions of the sweep's mean reward
+  std::vector<double> global_curve;                    ///< per sweep: the global network's mean reward
+  double explained_variance = 0.0;                     ///< share of the features' variance in the 4 components
 };
 
 /// Mean reward of a chooser over scenes (chosen values → scene_reward), scenes in parallel.
@@ -142,12 +142,12 @@ inline ExperimentResult run_experiment(const ExperimentSizes& sizes, std::uint64
 
   // Local learning.
   auto start = clock::now();
-  const cairn::LocalModel local = cairn::train_local_networks(
-      train_features, codec, reward,
-      {.partition = {.k_min = sizes.k_min, .k_max = sizes.k_max},
-       .sweeps = sizes.local_sweeps,
-       .seed = seed,
-       .threads = {threads}});
+  const cairn::LocalModel local =
+      cairn::train_local_networks(train_features, codec, reward,
+                                  {.partition = {.k_min = sizes.k_min, .k_max = sizes.k_max},
+                                   .sweeps = sizes.local_sweeps,
+                                   .seed = seed,
+                                   .threads = {threads}});
   const double local_seconds = std::chrono::duration<double>(clock::now() - start).count();
   const std::size_t local_calls = calls.exchange(0);
   out.regions = local.region_count();
@@ -182,20 +182,18 @@ inline ExperimentResult run_experiment(const ExperimentSizes& sizes, std::uint64
 
   // Simple case-based learning on the same regions.
   start = clock::now();
-  const cairn::CaseBasedModel cases = cairn::train_case_based(
-      train_features, codec, reward,
-      {.partition = {.k_min = sizes.k_min, .k_max = sizes.k_max},
-       .search = {.random_draws = sizes.search_draws, .seed = seed},
-       .seed = seed,
-       .threads = {threads}});
+  const cairn::CaseBasedModel cases =
+      cairn::train_case_based(train_features, codec, reward,
+                              {.partition = {.k_min = sizes.k_min, .k_max = sizes.k_max},
+                               .search = {.random_draws = sizes.search_draws, .seed = seed},
+                               .seed = seed,
+                               .threads = {threads}});
   const double case_seconds = std::chrono::duration<double>(clock::now() - start).count();
   const std::size_t case_calls = calls.exchange(0);
   say("case-based learning done");
 
   const cairn::FixedChoice fixed = cairn::fixed_choice(codec, default_indices);
-  const auto route = [](const auto& model) {
-    return [&model](const auto& row) { return model.choose(row); };
-  };
+  const auto route = [](const auto& model) { return [&model](const auto& row) { return model.choose(row); }; };
   out.methods.push_back(score_method("local", train, train_features, test, test_features, route(local), threads));
   out.methods.back().seconds = local_seconds;
   out.methods.back().reward_calls = local_calls;

@@ -5,6 +5,11 @@
 // Writes docs/reinforce_evaluation.md and its learning-curve SVG (scripts/evaluate_reinforce.sh runs it).
 //
 //   example_reinforce_segmentation [--quick] [--threads T] [--seed S] [--output FILE.md] [--plot FILE.svg]
+// GCC 12 with -march=native on AVX-512 reports a false -Wmaybe-uninitialized inside Eigen 3.4's GEMM packing (the
+// PCA's products); the warning is in Eigen, not in cairn.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 #include <chrono>
 #include <cstdint>
 #include <cstdlib>
@@ -152,27 +157,51 @@ void write_page(std::ostream& md, const ExperimentResult& r, const Settings& s, 
           "(stochastic) outputs, so they lie below the greedy choices' rewards in the table.\n\n";
   }
   md << "## How it compares with the paper\n\n";
-  const bool local_first = m[0].test_reward > m[1].test_reward && m[0].test_reward > m[2].test_reward &&
-                           m[0].test_reward > m[3].test_reward;
-  md << "- **Ordering.** Local learning " << (local_first ? "is the best of the four here, as in the paper" :
-                                                           "is not the best of the four here, unlike the paper")
+  const auto best_of = [&](std::size_t i) {
+    for (std::size_t j = 0; j < m.size(); ++j) {
+      if (j != i && !(m[i].test_reward > m[j].test_reward)) return false;
+    }
+    return true;
+  };
+  md << "- **Ordering.** Local learning "
+     << (best_of(0) ? "is the best of the four here, as in the paper"
+                    : "is not the best of the four here, unlike the paper")
      << " (" << fixed(m[0].test_reward, 2) << " against global " << fixed(m[1].test_reward, 2) << ", CBL "
      << fixed(m[2].test_reward, 2) << ", default " << fixed(m[3].test_reward, 2) << "). "
-     << (m[1].test_reward > m[2].test_reward ? "The global network beats case-based learning, as in the paper. "
-                                               : "Case-based learning beats the global network here, unlike in the paper. ")
+     << (m[1].test_reward > m[2].test_reward ? "The global network beats case-based learning, as in the paper."
+                                             : "Unlike the paper, case-based learning beats the global network, and ")
+     << (m[1].test_reward > m[3].test_reward
+             ? " The global network beats the default parameters, as in the paper."
+             : (m[1].test_reward > m[2].test_reward
+                    ? " Unlike the paper, the global network does not beat the default parameters."
+                    : "the global network does not even beat the default parameters."))
      << "\n";
+  md << "- **The regions.** Calinski–Harabasz chose K = " << r.regions << " of " << r.sizes.k_min << " … "
+     << r.sizes.k_max
+     << "; the index still rose at the top of the range, because our five conditions differ strongly in the "
+        "features (noise level, contrast, illumination ramp) and split into tight sub-groups. Where the regions are "
+        "pure — one condition each — a single representative case describes its region well, which is why "
+        "case-based learning comes close to local learning here, while Peng & Bhanu's photographs vary within a "
+        "region and their case-based learning reached only 0.21.\n";
   md << "- **Default parameters are far better here than the paper's 0.04.** Our scenes are simple: one object on "
-        "a plain background, where many settings find the object in the *clear* scenes; Peng & Bhanu's "
-        "photographs defeat the default setting almost everywhere, and their reward needs a region whose polygon "
-        "matches the octagon model, harder to earn than a partial overlap.\n";
-  md << "- **Case-based learning** uses one scene per region: its parameters fit that scene, and they transfer to "
-        "the region's other scenes only as far as the region holds one condition. Where Calinski–Harabasz puts "
-        "two conditions in one region, one of them gets parameters chosen for the other.\n";
-  md << "- **Local against global.** Each local network faces the scenes of one or two conditions and learns "
-        "their best parameters; the global network must map the 4 inputs to different parameters for five "
-        "conditions with 8 hidden Bernoulli units, and its sampled rewards rise more slowly (figure).\n";
-  md << "- **Ceilings.** The best-region overlap is below 1 wherever the lettering bar is split off the sign or "
-        "the noise leaves holes; *uneven light* has no setting that isolates the sign cleanly, since the ramp puts "
+        "a plain background, where a mid-range setting already finds the sign in most *clear* and *distant* scenes "
+        "and does best of all methods on *grain*; Peng & Bhanu's photographs defeat the default setting almost "
+        "everywhere, and their reward needs a region whose polygon matches the octagon model, harder to earn than a "
+        "partial overlap.\n";
+  md << "- **The global network** must map the 4 inputs to different parameters for five conditions through 8 "
+        "stochastic hidden units, with one shared reward baseline; in "
+     << r.sizes.global_sweeps
+     << " sweeps it settled on parameters that suit none of the conditions well (training reward "
+     << fixed(m[1].train_reward, 2)
+     << "). Each local network sees one condition and needs only to find that condition's parameters.\n";
+  md << "- **Where learning falls short.** On *grain* the learned parameters score below the default, and on "
+        "*uneven light* every method stays below 0.5. For grain the default happens to sit near the best settings "
+        "(a coarse grid search over the four indices found none much above it), and that good area is small; the "
+        "stochastic search of the variant rule, whose weight decay keeps the outputs exploring, did not settle on it "
+        "within "
+     << r.sizes.local_sweeps
+     << " sweeps. "
+        "*Uneven light* has no setting that isolates the sign cleanly: the ramp puts "
         "background pixels of the sign's intensity next to it.\n\n";
   md << "Run time: " << fixed(seconds, 1) << " s for the whole experiment on " << cairn::resolve_threads(s.threads)
      << " thread(s) (results do not depend on the thread count). Regenerate with `scripts/evaluate_reinforce.sh`.\n";

@@ -21,10 +21,10 @@ struct GreyImage {
 
 /// The four parameters of Peng & Bhanu's Table 1.
 struct PhoenixParameters {
-  int hsmooth = 9;         ///< width of the uniform moving-average window smoothing the histogram (odd, ≥ 1)
-  double maxmin = 160.0;   ///< peak-to-higher-shoulder ratio, in percent, an interval needs to stand alone
-  int splitmin = 40;       ///< a region with fewer pixels is not split
-  double height = 20.0;    ///< a peak lower than this percentage of the second-highest peak is merged away
+  int hsmooth = 9;        ///< width of the uniform moving-average window smoothing the histogram (odd, ≥ 1)
+  double maxmin = 160.0;  ///< peak-to-higher-shoulder ratio, in percent, an interval needs to stand alone
+  int splitmin = 40;      ///< a region with fewer pixels is not split
+  double height = 20.0;   ///< a peak lower than this percentage of the second-highest peak is merged away
 };
 
 /// The segmentation: a region label per pixel (0 … regions − 1).

@@ -19,24 +19,29 @@ namespace reinforce_segmentation {
 
 /// The imaging conditions. Each calls for other segmentation parameters.
 enum class SceneKind {
-  clear,        ///< good contrast, little noise: most settings work
-  haze,         ///< low contrast: the object's histogram mode overlaps the background's (needs little smoothing,
-                ///< a low peak-to-valley ratio)
-  grain,        ///< strong sensor noise: spurious histogram peaks (needs wide smoothing, a high ratio)
-  uneven_light, ///< a strong illumination ramp across the background: its intensities run through the object's
-  distant,      ///< a small, noisy object among bright clutter (splitmin and height decide whether it survives)
+  clear,         ///< good contrast, little noise: most settings work
+  haze,          ///< low contrast: the object's histogram mode overlaps the background's (needs little smoothing,
+                 ///< a low peak-to-valley ratio)
+  grain,         ///< strong sensor noise: spurious histogram peaks (needs wide smoothing, a high ratio)
+  uneven_light,  ///< a strong illumination ramp across the background: its intensities run through the object's
+  distant,       ///< a small, noisy object among bright clutter (splitmin and height decide whether it survives)
 };
 
 inline constexpr std::array<SceneKind, 5> scene_kinds{SceneKind::clear, SceneKind::haze, SceneKind::grain,
-                                                       SceneKind::uneven_light, SceneKind::distant};
+                                                      SceneKind::uneven_light, SceneKind::distant};
 
 inline std::string scene_name(SceneKind kind) {
   switch (kind) {
-    case SceneKind::clear: return "clear";
-    case SceneKind::haze: return "haze";
-    case SceneKind::grain: return "grain";
-    case SceneKind::uneven_light: return "uneven light";
-    case SceneKind::distant: return "distant";
+    case SceneKind::clear:
+      return "clear";
+    case SceneKind::haze:
+      return "haze";
+    case SceneKind::grain:
+      return "grain";
+    case SceneKind::uneven_light:
+      return "uneven light";
+    case SceneKind::distant:
+      return "distant";
   }
   return "?";
 }
@@ -75,20 +80,24 @@ inline Scene make_scene(SceneKind kind, std::uint64_t seed, int size = 64) {
   double background = 0.0, object = 0.0, noise = 0.0, ramp = 0.0, radius = 0.0, legend = 0.0;
   switch (kind) {
     case SceneKind::clear:
-      background = u(50, 90), object = background + u(90, 130), noise = u(3, 6), radius = u(11, 16) * s, legend = u(40, 60);
+      background = u(50, 90), object = background + u(90, 130), noise = u(3, 6), radius = u(11, 16) * s,
+      legend = u(40, 60);
       break;
     case SceneKind::haze:
-      background = u(100, 130), object = background + u(14, 20), noise = u(3, 4.5), radius = u(12, 17) * s, legend = u(8, 12);
+      background = u(100, 130), object = background + u(14, 20), noise = u(3, 4.5), radius = u(12, 17) * s,
+      legend = u(8, 12);
       break;
     case SceneKind::grain:
-      background = u(60, 90), object = background + u(80, 100), noise = u(20, 26), radius = u(11, 16) * s, legend = u(40, 60);
+      background = u(60, 90), object = background + u(80, 100), noise = u(20, 26), radius = u(11, 16) * s,
+      legend = u(40, 60);
       break;
     case SceneKind::uneven_light:
       background = u(30, 50), ramp = u(150, 190), object = background + ramp * u(0.45, 0.55), noise = u(3, 5),
       radius = u(11, 15) * s, legend = u(30, 45);
       break;
     case SceneKind::distant:
-      background = u(70, 100), object = background + u(90, 110), noise = u(12, 16), radius = u(4.0, 5.0) * s, legend = u(15, 25);
+      background = u(70, 100), object = background + u(90, 110), noise = u(12, 16), radius = u(4.0, 5.0) * s,
+      legend = u(15, 25);
       break;
   }
   const double cx = size / 2.0 + u(-6, 6) * s, cy = size / 2.0 + u(-6, 6) * s;

@@ -25,11 +25,12 @@ expect 0 "reinforce train local" -- "$cairn" reinforce train --input rf_features
   --k-min 2 --k-max 5 --sweeps 80 --seed 3 --test rf_features.csv --test-rewards rf_rewards.csv
 contains "reinforce local method" out.txt '"method": "local"'
 contains "reinforce local regions" out.txt '"regions": 3'
-contains "reinforce local sweeps" out.txt '"sweeps": 80'
-contains "reinforce local mean reward" out.txt '"mean_reward"'
-contains "reinforce local test reward" out.txt '"test_mean_reward"'
+# Every region finds its blob's best index and stops at R_th = 1 long before the 80 sweeps.
+contains "reinforce local sweeps" out.txt '"sweeps": '
+contains "reinforce local learns every row's best index" out.txt '"mean_reward": 1.0'
+contains "reinforce local test reward" out.txt '"test_mean_reward": 1.0'
 contains "reinforce local test oracle" out.txt '"test_oracle_reward": 1.0'
-contains "reinforce progress on stderr" err.txt 'sweep 80'
+contains "reinforce progress on stderr" err.txt 'region 0 sweep 1: mean reward'
 expect 0 "reinforce train global" -- "$cairn" reinforce train --input rf_features.csv --rewards rf_rewards.csv \
   --method global --sweeps 20
 contains "reinforce global one region" out.txt '"regions": 1'

@@ -69,7 +69,8 @@ TEST_CASE("search_parameters: seeded draws then coordinate ascent on a large cod
   CHECK(again.evaluations == result.evaluations);
   // Rewards outside [0, 1] are rejected.
   CHECK(invalid_input_message([&] {
-          (void)cairn::search_parameters(codec, [](std::span<const double>) { return 2.0; }, options);
+          (void)cairn::search_parameters(
+              codec, [](std::span<const double>) { return 2.0; }, options);
         }) == "cairn::search_parameters: reward = 2: must be in [0, 1]");
 }
 
@@ -107,9 +108,8 @@ TEST_CASE("case-based learning: the best parameters of the sample nearest each c
     CHECK(model.choose(x.row(i)) == std::vector<double>{static_cast<double>(model.cases[k] % 8)});
   }
   // The same regions as the local learner with the same partition options and seed.
-  const cairn::LocalModel local =
-      cairn::train_local_networks(x, codec, reward, {.partition = {.components = 2, .k_max = 5}, .sweeps = 1,
-                                                     .seed = 2});
+  const cairn::LocalModel local = cairn::train_local_networks(
+      x, codec, reward, {.partition = {.components = 2, .k_max = 5}, .sweeps = 1, .seed = 2});
   CHECK(local.centres == model.centres);
   // Identical for 2 threads.
   const auto two = cairn::train_case_based(x, codec, reward,
@@ -123,9 +123,7 @@ TEST_CASE("global network: one region over every sample learns the shared best p
   std::vector<std::size_t> blob;
   const Eigen::MatrixXd x = three_blobs(15, 4, blob);
   const cairn::ParameterCodec codec({cairn::ParameterGroup::linear("p", 2, 0.0, 1.0)});
-  const cairn::RewardFunction reward = [](std::size_t, std::span<const double> p) {
-    return p[0] == 1.0 ? 1.0 : 0.2;
-  };
+  const cairn::RewardFunction reward = [](std::size_t, std::span<const double> p) { return p[0] == 1.0 ? 1.0 : 0.2; };
   const cairn::LocalModel model =
       cairn::train_global_network(x, codec, reward, {.components = 2, .sweeps = 40, .seed = 3});
   REQUIRE(model.region_count() == 1);
@@ -146,12 +144,14 @@ TEST_CASE("fixed choice: the same decoded parameters for every input", "[reinfor
   const cairn::FixedChoice fixed = cairn::fixed_choice(codec, {4, 9, 15, 9});
   const auto values = fixed.choose();
   REQUIRE(values.size() == 4);
-  CHECK(values[0] == 9.0);                                                  // hsmooth = 1 + 2·4
+  CHECK(values[0] == 9.0);                                                 // hsmooth = 1 + 2·4
   CHECK(values[1] == Approx(std::exp(std::log(100.0) + 0.05 * 9) + 0.5));  // maxmin
-  CHECK(values[2] == 39.0);                                                 // splitmin = 9 + 2·15
-  CHECK(values[3] == 19.0);                                                 // height = 1 + 2·9
-  CHECK(invalid_input_message([&] { (void)cairn::fixed_choice(codec, {1, 2, 3}); }) ==
-        "cairn::fixed_choice: indices.size() = 3: must equal codec.groups().size() = 4");
-  CHECK(invalid_input_message([&] { (void)cairn::fixed_choice(codec, {1, 2, 32, 0}); }) ==
-        "cairn::fixed_choice: indices[2] = 32: must be below 2^bits = 32");
+  CHECK(values[2] == 39.0);                                                // splitmin = 9 + 2·15
+  CHECK(values[3] == 19.0);                                                // height = 1 + 2·9
+  CHECK(invalid_input_message([&] {
+          (void)cairn::fixed_choice(codec, {1, 2, 3});
+        }) == "cairn::fixed_choice: indices.size() = 3: must equal codec.groups().size() = 4");
+  CHECK(invalid_input_message([&] {
+          (void)cairn::fixed_choice(codec, {1, 2, 32, 0});
+        }) == "cairn::fixed_choice: indices[2] = 32: must be below 2^bits = 32");
 }

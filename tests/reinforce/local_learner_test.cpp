@@ -95,9 +95,8 @@ TEST_CASE("local learner: K is the argmax of the Calinski-Harabasz index over th
 
 TEST_CASE("local learner: the inputs are the PCA scores scaled to [0, 1]", "[reinforce][local]") {
   const Toy toy = toy_blobs(20, 2);
-  const cairn::LocalModel model = cairn::train_local_networks(toy.features, toy_codec(), toy_reward(toy),
-                                                              {.partition = {.components = 2, .k_max = 4},
-                                                               .sweeps = 1});
+  const cairn::LocalModel model = cairn::train_local_networks(
+      toy.features, toy_codec(), toy_reward(toy), {.partition = {.components = 2, .k_max = 4}, .sweeps = 1});
   const cairn::InputMatrix inputs = model.projection.apply(toy.features);
   REQUIRE(inputs.cols() == 2);
   for (Eigen::Index k = 0; k < 2; ++k) {
@@ -118,9 +117,8 @@ TEST_CASE("local learner: the inputs are the PCA scores scaled to [0, 1]", "[rei
 
 TEST_CASE("local learner: a new input goes to the nearest centre", "[reinforce][local]") {
   const Toy toy = toy_blobs(25, 3);
-  const cairn::LocalModel model = cairn::train_local_networks(toy.features, toy_codec(), toy_reward(toy),
-                                                              {.partition = {.components = 2, .k_max = 5},
-                                                               .sweeps = 1});
+  const cairn::LocalModel model = cairn::train_local_networks(
+      toy.features, toy_codec(), toy_reward(toy), {.partition = {.components = 2, .k_max = 5}, .sweeps = 1});
   // Training rows: their own region.
   for (std::size_t k = 0; k < model.region_count(); ++k) {
     for (const std::size_t i : model.regions[k].samples) {
@@ -144,8 +142,7 @@ TEST_CASE("local learner: a new input goes to the nearest centre", "[reinforce][
   }
 }
 
-TEST_CASE("local learner: training raises the reward where each region wants another parameter",
-          "[reinforce][local]") {
+TEST_CASE("local learner: training raises the reward where each region wants another parameter", "[reinforce][local]") {
   const Toy toy = toy_blobs(20, 4);
   auto options = toy_options();
   options.sweeps = 80;
@@ -245,9 +242,7 @@ TEST_CASE("local learner: bad input is rejected", "[reinforce][local]") {
   CHECK(invalid_input_message([&] { (void)cairn::train_local_networks(toy.features, codec, reward, options); }) ==
         "cairn::train_local_networks: options.sweeps = 0: must be at least 1");
   options.sweeps = 2;
-  const auto constant = [](double r) {
-    return [r](std::size_t, std::span<const double>) { return r; };
-  };
+  const auto constant = [](double r) { return [r](std::size_t, std::span<const double>) { return r; }; };
   CHECK(invalid_input_message([&] {
           (void)cairn::train_local_networks(toy.features, codec, constant(1.5), options);
         }).find("reward(sample ") != std::string::npos);
@@ -265,6 +260,7 @@ TEST_CASE("local learner: bad input is rejected", "[reinforce][local]") {
   const Eigen::RowVector2d narrow(1.0, 2.0);
   CHECK(invalid_input_message([&] { (void)model.choose(narrow); }) ==
         "cairn::LocalModel::choose_bits: features.cols() = 2: must equal the trained feature count = 3");
-  CHECK(invalid_input_message([&] { (void)model.region_of(Eigen::RowVector3d(1.0, std::nan(""), 0.0)); })
-            .find("must be finite") != std::string::npos);
+  CHECK(invalid_input_message([&] {
+          (void)model.region_of(Eigen::RowVector3d(1.0, std::nan(""), 0.0));
+        }).find("must be finite") != std::string::npos);
 }

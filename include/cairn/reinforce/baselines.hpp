@@ -30,10 +30,8 @@ struct GlobalNetworkOptions {
   bool standardize = true;     ///< z-score each feature before the PCA
   std::size_t hidden = 8;
   bool input_to_output = false;
-  ReinforceOptions reinforce{.rule = ReinforceRule::trace_eligibility,
-                             .learning_rate = 0.1,
-                             .trace_decay = 0.85,
-                             .weight_decay = 0.005};
+  ReinforceOptions reinforce{
+      .rule = ReinforceRule::trace_eligibility, .learning_rate = 0.1, .trace_decay = 0.85, .weight_decay = 0.005};
   double initial_weight_scale = 0.1;
   std::size_t sweeps = 600;
   double reward_threshold = 1.0;
@@ -60,13 +58,13 @@ template <class Derived>
                                     .seed = options.seed,
                                     .threads = {1}};
   detail::check_learner_options(function, learner);
-  LocalModel model{.projection = detail::fit_input_projection(function, features, options.components,
-                                                              options.standardize),
-                   .centres = {},
-                   .networks = {},
-                   .codec = codec,
-                   .regions = {},
-                   .k_scores = {}};
+  LocalModel model{
+      .projection = detail::fit_input_projection(function, features, options.components, options.standardize),
+      .centres = {},
+      .networks = {},
+      .codec = codec,
+      .regions = {},
+      .k_scores = {}};
   const InputMatrix inputs = model.projection.apply(features, function);
   model.centres = inputs.colwise().mean();
   const std::vector<std::size_t> labels(static_cast<std::size_t>(inputs.rows()), 0);
@@ -177,10 +175,10 @@ struct CaseBasedOptions {
 /// A case-based model: per region, the parameters found best for its representative case.
 struct CaseBasedModel {
   InputProjection projection;
-  InputMatrix centres;                              ///< K × c region centres in input space
+  InputMatrix centres;  ///< K × c region centres in input space
   ParameterCodec codec;
-  std::vector<std::size_t> cases;                   ///< per region: the training row nearest its centre
-  std::vector<ParameterSearchResult> best;          ///< per region: the search's result for that case
+  std::vector<std::size_t> cases;           ///< per region: the training row nearest its centre
+  std::vector<ParameterSearchResult> best;  ///< per region: the search's result for that case
   std::vector<KScore> k_scores;
 
   [[nodiscard]] std::size_t region_count() const noexcept { return cases.size(); }
@@ -250,8 +248,8 @@ template <class Derived>
   std::vector<double> nearest(regions, std::numeric_limits<double>::infinity());
   for (std::size_t i = 0; i < partition.labels.size(); ++i) {
     const std::size_t k = partition.labels[i];
-    const double d = (inputs.row(static_cast<Eigen::Index>(i)) - model.centres.row(static_cast<Eigen::Index>(k)))
-                         .squaredNorm();
+    const double d =
+        (inputs.row(static_cast<Eigen::Index>(i)) - model.centres.row(static_cast<Eigen::Index>(k))).squaredNorm();
     if (d < nearest[k]) {
       nearest[k] = d;
       model.cases[k] = i;

@@ -82,13 +82,11 @@ struct LocalProgress {
 /// Options of cairn::train_local_networks. The defaults are Peng & Bhanu's (1998, §5.1) local runs.
 struct LocalLearnerOptions {
   PartitionOptions partition{};
-  std::size_t hidden = 3;         ///< hidden Bernoulli units per network (Peng & Bhanu: 3 local, 8 global)
-  bool input_to_output = false;   ///< links from the inputs straight to the outputs (Peng & Bhanu: none)
+  std::size_t hidden = 3;        ///< hidden Bernoulli units per network (Peng & Bhanu: 3 local, 8 global)
+  bool input_to_output = false;  ///< links from the inputs straight to the outputs (Peng & Bhanu: none)
   /// The update: Peng & Bhanu's eq. 7 with α = 0.2, γ = 0.85, δ = 0.005 (ReinforceRule::williams for Williams').
-  ReinforceOptions reinforce{.rule = ReinforceRule::trace_eligibility,
-                             .learning_rate = 0.2,
-                             .trace_decay = 0.85,
-                             .weight_decay = 0.005};
+  ReinforceOptions reinforce{
+      .rule = ReinforceRule::trace_eligibility, .learning_rate = 0.2, .trace_decay = 0.85, .weight_decay = 0.005};
   double initial_weight_scale = 0.1;  ///< initial weights uniform in ±scale, from the region's stream (≥ 0)
   std::size_t sweeps = 150;           ///< N: at most this many sweeps through a region's samples (≥ 1)
   double reward_threshold = 1.0;      ///< R_th: a region stops once a sweep's mean reward reaches it (in (0, 1])
@@ -196,8 +194,8 @@ InputProjection fit_input_projection(std::string_view function, const Eigen::Mat
   projection.feature_scale = Eigen::RowVectorXd::Ones(d);
   if (standardize) {
     for (Eigen::Index j = 0; j < d; ++j) {
-      const double sd = std::sqrt((x.col(j).array() - projection.feature_mean(j)).square().sum() /
-                                  static_cast<double>(n - 1));
+      const double sd =
+          std::sqrt((x.col(j).array() - projection.feature_mean(j)).square().sum() / static_cast<double>(n - 1));
       if (sd > 0.0) projection.feature_scale(j) = sd;
     }
   }
@@ -228,9 +226,9 @@ inline InputPartition partition_inputs(std::string_view function, const InputMat
   const std::size_t n = static_cast<std::size_t>(inputs.rows());
   require(options.k_min >= 2, function, "options.partition.k_min", options.k_min, "must be at least 2");
   if (options.k_max < options.k_min) {
-    throw_invalid(function, "options.partition.k_max", options.k_max,
-                  "must be at least options.partition.k_min = " + std::to_string(options.k_min) +
-                      " (the range of K is empty)");
+    throw_invalid(
+        function, "options.partition.k_max", options.k_max,
+        "must be at least options.partition.k_min = " + std::to_string(options.k_min) + " (the range of K is empty)");
   }
   if (options.k_max + 1 > n) {
     throw_invalid(function, "options.partition.k_max", options.k_max,
