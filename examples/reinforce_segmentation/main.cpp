@@ -196,7 +196,7 @@ void write_page(std::ostream& md, const ExperimentResult& r, const Settings& s, 
      << "). Each local network sees one condition and needs only to find that condition's parameters.\n";
   md << "- **Where learning falls short.** On *grain* the learned parameters score below the default, and on "
         "*uneven light* every method stays below 0.5. For grain the default happens to sit near the best settings "
-        "(a coarse grid search over the four indices found none much above it), and that good area is small; the "
+        "(its reward on grain is high, 0.74), and the area of settings that good is small; the "
         "stochastic search of the variant rule, whose weight decay keeps the outputs exploring, did not settle on it "
         "within "
      << r.sizes.local_sweeps
