@@ -27,8 +27,8 @@ const std::vector<cairn::detail::kernel_isa>& isas() {
 }
 
 // The oracle: eqs. 2–4 written out, in double.
-double oracle_feature(const float* a, double ta, const float* b, double tb, std::size_t d,
-                      const cairn::AltitudePenalty& p) {
+template <class T>
+double oracle_feature(const T* a, double ta, const T* b, double tb, std::size_t d, const cairn::AltitudePenalty& p) {
   double s = 0;
   for (std::size_t k = 0; k < d; ++k) {
     const double t = static_cast<double>(a[k]) - static_cast<double>(b[k]);
@@ -189,6 +189,25 @@ TEST_CASE("set-distance matrix against the brute-force loop, every kernel copy a
       options.threads.count = threads;
       const Eigen::MatrixXd again = cairn::set_distance_matrix(store, options);
       REQUIRE((again.array() == D.array()).all());  // bit-identical for any thread count
+    }
+  }
+}
+
+TEST_CASE("set-distance matrix of double descriptors against the brute-force loop", "[vocab][distance]") {
+  CAIRN_TEST_FOR_EACH_KERNEL_ISA(isas());
+  const auto single = random_store(20, 40, 7, 3);
+  cairn::FeatureStore<double> store(7);
+  for (std::size_t s = 0; s < single.set_count(); ++s) {
+    const auto set = single.set(s);
+    store.add_set(set.descriptors, set.theta);
+  }
+  cairn::SetDistanceOptions options;
+  options.symmetrisation = cairn::Symmetrisation::none;
+  const Eigen::MatrixXd D = cairn::set_distance_matrix(store, options);
+  for (std::size_t i = 0; i < store.set_count(); ++i) {
+    for (std::size_t j = 0; j < store.set_count(); ++j) {
+      REQUIRE(D(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) ==
+              Approx(oracle_set(store, i, j, options.penalty)).epsilon(1e-12).margin(1e-13));
     }
   }
 }
