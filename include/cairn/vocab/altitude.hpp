@@ -21,14 +21,17 @@ inline double reduce_angle(double theta) noexcept {
 /// e^y for y in [−708, 709] (clamped there), within 2 ulp of the exact value: y = n·ln 2 + r with |r| ≤ ln 2 / 2,
 /// e^r by its Taylor polynomial of degree 13 (truncation below 10⁻¹⁷ relative), times 2^n assembled in the exponent
 /// bits. Branch-free straight-line code, so loops over it vectorise; the same bits on every machine (no FMA unless
-/// the build contracts multiply-adds). The penalty uses it on every path, so all of them compute the same f.
-/// Always inlined, so that the kernels' loops over it vectorise.
+/// the build forces contraction of multiply-adds; Clang's default contraction is switched off here). The penalty uses
+/// it on every path, so all of them compute the same f. Always inlined, so that the kernels' loops over it vectorise.
 #if defined(__GNUC__) || defined(__clang__)
 #define CAIRN_DETAIL_VOCAB_INLINE [[gnu::always_inline]] inline
 #else
 #define CAIRN_DETAIL_VOCAB_INLINE inline
 #endif
 CAIRN_DETAIL_VOCAB_INLINE double exp_polynomial(double y) noexcept {
+#if defined(__clang__)
+#pragma clang fp contract(off)  // Clang fuses a·b + c by default; every copy must round the same
+#endif
   constexpr double log2e = 1.4426950408889634074;
   constexpr double ln2_hi = 6.93147180369123816490e-01;  // the upper bits of ln 2: n·ln2_hi is exact for |n| < 2^20
   constexpr double ln2_lo = 1.90821492927058770002e-10;
