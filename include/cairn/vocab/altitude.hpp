@@ -20,9 +20,9 @@ inline double reduce_angle(double theta) noexcept {
 }
 /// e^y for y in [−708, 709] (clamped there), within 2 ulp of the exact value: y = n·ln 2 + r with |r| ≤ ln 2 / 2,
 /// e^r by its Taylor polynomial of degree 13 (truncation below 10⁻¹⁷ relative), times 2^n assembled in the exponent
-/// bits. Branch-free straight-line code, so loops over it vectorise; the same bits on every machine (no FMA unless
-/// the build forces contraction of multiply-adds; Clang's default contraction is switched off here). The penalty uses
-/// it on every path, so all of them compute the same f. Always inlined, so that the kernels' loops over it vectorise.
+/// bits. Branch-free straight-line code, so loops over it vectorise; the same bits on every machine unless the
+/// compiler fuses multiply-adds (GCC's GNU mode at -O2 does; Clang's default fusing is switched off here). The
+/// penalty uses it on every path. Always inlined, so that the kernels' loops over it vectorise.
 #if defined(__GNUC__) || defined(__clang__)
 #define CAIRN_DETAIL_VOCAB_INLINE [[gnu::always_inline]] inline
 #else

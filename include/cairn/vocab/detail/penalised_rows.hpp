@@ -18,8 +18,8 @@ namespace cairn::detail {
 
 /// out[c] = squared[c] · f(angle_gap(θ, angle[c]))² in double for c < count (squared[c] alone when the penalty is
 /// disabled), in the copy `isa` names. The least d over columns is the square root of the least of these (the root
-/// is monotone), so no root is taken per pair. Every copy computes the same bits (no multiply-add is fused: the
-/// pass is written without floating-point contraction: GCC's ISO mode does not contract, Clang is told not to).
+/// is monotone), so no root is taken per pair. The copies agree to about 10⁻¹⁵ relative; they give the same bits
+/// unless the compiler fuses multiply-adds in the FMA copies (GCC does in its default GNU mode; Clang is told not to).
 template <class T>
 void penalised_squared_row(kernel_isa isa, const T* squared, const double* angle, std::size_t count, double theta,
                            const AltitudePenalty& penalty, double* out) {
