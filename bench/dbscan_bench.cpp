@@ -8,11 +8,15 @@
 // for the grid the same n(n−1)/2, so that the figures compare).
 #include <cstddef>
 #include <cstdint>
+#include <cstdlib>
+#include <fstream>
+#include <string>
 #include <vector>
 
 #include <benchmark/benchmark.h>
 #include <cairn/cluster/dbscan.hpp>
 #include <cairn/core.hpp>
+#include <cairn/io/csv_reader.hpp>
 
 #include <Eigen/Core>
 
@@ -77,6 +81,7 @@ BENCHMARK(dbscan_full)
     ->Args({16, 1})
     ->Args({16, 2})
     ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
     ->UseRealTime();
 
 /// The neighbour search alone: 0 = grid, 1 = blocked kernel (active ISA), 2 = generic path (a wrapped metric).
@@ -109,8 +114,55 @@ BENCHMARK(dbscan_search)
     ->Args({16, 1})
     ->Args({16, 2})
     ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
     ->UseRealTime();
+
+/// The data sets of bench/peers/dbscan.py (its CSV files, so that both sides cluster the same numbers), when the
+/// script runs this benchmark with CAIRN_PEER_DIR set: DBSCAN on DIR/NAME.csv, labels written to
+/// DIR/NAME_bench_labels.csv (index,label; noise −1) for the script to compare with scikit-learn's.
+void dbscan_peer_file(benchmark::State& state, const std::string& dir, const std::string& name, double epsilon,
+                      std::size_t min_points) {
+  const int threads = static_cast<int>(state.range(0));
+  const auto table = cairn::io::read_csv(dir + "/" + name + ".csv");
+  const Eigen::Map<const Matrix> x(table.values.data(), static_cast<Eigen::Index>(table.rows),
+                                   static_cast<Eigen::Index>(table.values.size() / table.rows));
+  cairn::DbscanResult r;
+  for (auto _ : state) {
+    r = cairn::dbscan(x, {epsilon, min_points, {threads}});
+    benchmark::DoNotOptimize(r.labels.data());
+  }
+  state.counters["clusters"] = static_cast<double>(r.clusters);
+  state.counters["noise"] = static_cast<double>(r.noise);
+  std::ofstream out(dir + "/" + name + "_bench_labels.csv");
+  out << "index,label\n";
+  for (std::size_t i = 0; i < r.labels.size(); ++i) {
+    out << i << ',' << (cairn::is_noise(r.labels[i]) ? -1 : static_cast<long long>(r.labels[i])) << '\n';
+  }
+}
 
 }  // namespace
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  if (const char* dir = std::getenv("CAIRN_PEER_DIR")) {
+    const struct {
+      const char* name;
+      double epsilon;
+      std::size_t min_points;
+    } cases[] = {{"blobs_2d", 0.3, 10}, {"blobs_16d", 3.0, 10}};
+    for (const auto& c : cases) {
+      benchmark::RegisterBenchmark((std::string("dbscan_peer/") + c.name).c_str(), dbscan_peer_file, std::string(dir),
+                                   std::string(c.name), c.epsilon, c.min_points)
+          ->ArgName("threads")
+          ->Arg(1)
+          ->Arg(2)
+          ->Unit(benchmark::kMillisecond)
+          ->MeasureProcessCPUTime()
+          ->UseRealTime();
+    }
+  }
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -155,6 +155,37 @@ TEST_CASE("dbscan: neighbourhoods and labels equal the brute-force oracle on eve
   }
 }
 
+TEST_CASE("dbscan: the projection sweep skips only pairs beyond epsilon (pairs exactly at the bound kept)",
+          "[dbscan]") {
+  FOR_EACH_DBSCAN_KERNEL();
+  // Integer points strung along a long diagonal (the sweep direction), neighbours along it exactly ε = 5 apart
+  // (3-4-5 steps), so projections of neighbour pairs differ by about ε and most panels lie beyond reach.
+  const std::size_t d = GENERATE(4, 9, 16);
+  const std::size_t n = 600;
+  cairn::Rng rng(2024 + d);
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> x(static_cast<Eigen::Index>(n),
+                                                                           static_cast<Eigen::Index>(d));
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto step = static_cast<double>(i / 2);  // two points per step: duplicates and near-duplicates too
+    for (std::size_t k = 0; k < d; ++k) {
+      double v = k == 0 ? 3.0 * step : k == 1 ? 4.0 * step : 0.0;
+      if (i % 2 == 1 && k == 2) v += static_cast<double>(cairn::uniform_index(rng, 2));
+      x(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(k)) = v;
+    }
+  }
+  const double epsilon = 5.0;
+  const auto order = cairn::detail::projection_order(cairn::points(x), cairn::detail::squared_limit(epsilon),
+                                                     std::numeric_limits<double>::epsilon());
+  REQUIRE(std::isfinite(order.reach));
+  CHECK(order.key.back() - order.key.front() > 20.0 * order.reach);  // the sweep prunes here
+  const auto expected_nb = brute_neighbourhoods(x, epsilon);
+  CHECK(as_lists(cairn::epsilon_neighbourhoods(x, epsilon)) == expected_nb);
+  const Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> xf = x.cast<float>();
+  CHECK(as_lists(cairn::epsilon_neighbourhoods(xf, epsilon)) == expected_nb);
+  CHECK(cairn::dbscan(x, {epsilon, 3, {}}).labels == sklearn_labels(expected_nb, 3));
+  CHECK(cairn::dbscan(x, {epsilon, 3, {2}}).labels == sklearn_labels(expected_nb, 3));
+}
+
 TEST_CASE("dbscan: real-valued data, fast path against the generic path and the oracle", "[dbscan]") {
   FOR_EACH_DBSCAN_KERNEL();
   const std::size_t d = GENERATE(2, 8, 16);

@@ -19,6 +19,7 @@
 #include "cairn/core/detail/kernel_isa.hpp"
 #include "cairn/core/detail/neighbour_runs.hpp"
 #include "cairn/core/detail/packed_euclidean.hpp"
+#include "cairn/core/detail/projection_order.hpp"
 #include "cairn/core/detail/simd.hpp"
 #include "cairn/core/parallel.hpp"
 
@@ -85,11 +86,14 @@ inline std::size_t run_first_minimum(kernel_isa isa, const double* values, std::
 
 namespace cairn::detail::CAIRN_KERNEL_NS {
 
-/// Every pair {i, j}, i < j, of view's points whose squared Euclidean distance (summed in T as PackedEuclidean
-/// does) is ≤ squared_limit, as neighbour runs (neighbour_runs.hpp): one block per row group g (rows 16g … 16g+15
-/// against columns from 16g on), one run [i, count, j …] per row with at least one pair, j ascending. Row groups run
-/// in parallel; the result does not depend on the thread count. O(d·n²/2) time, O(n·d + pairs) memory (4 bytes a
-/// pair). Requires n < 2^32.
+/// Every pair {i, j}, i ≠ j, of view's points whose squared Euclidean distance (summed in T as PackedEuclidean
+/// does) is ≤ squared_limit, as neighbour runs (neighbour_runs.hpp). The points are swept in the order of their
+/// projection on a direction of large spread (projection_order.hpp): row group g (slots 16g … 16g+15 of that
+/// order) is compared with the panels from 16g on only as far as the projections can be within the limit, so
+/// the pairs skipped are exactly pairs beyond it (the bound includes every rounding). One block per row group,
+/// one run [i, count, j …] per row with at least one pair (original indices, j in sweep order). Row groups run
+/// in parallel; the result does not depend on the thread count. O(d·m + n·d + n log n) time for the m pairs the
+/// sweep reaches (at most n²/2), O(n·d + pairs) memory (4 bytes a pair). Requires n < 2^32.
 template <class T, class View>
 NeighbourRuns range_pairs(const View& view, T squared_limit, int threads) {
   using V = simd::Vec<T>;
@@ -97,8 +101,12 @@ NeighbourRuns range_pairs(const View& view, T squared_limit, int threads) {
   constexpr std::size_t L = density_lanes;
   constexpr std::size_t W = V::width;
   const std::size_t n = view.size();
+  const ProjectionOrder order = projection_order(view, static_cast<double>(squared_limit),
+                                                 static_cast<double>(std::numeric_limits<T>::epsilon()));
   Packed packed(n, view.dimension());
-  packed.pack(view, nullptr);
+  packed.pack(view, order.index.data());
+  std::vector<std::uint32_t> original(n);
+  for (std::size_t s = 0; s < n; ++s) original[s] = static_cast<std::uint32_t>(order.index[s]);
   const std::size_t groups = block_count(n, L);
   NeighbourRuns runs(groups);
   const T above = std::nextafter(squared_limit, std::numeric_limits<T>::infinity());  // s ≤ limit ⟺ s < above
@@ -108,10 +116,15 @@ NeighbourRuns range_pairs(const View& view, T squared_limit, int threads) {
         alignas(64) T block[L * L];
         const std::size_t row0 = g * L;
         const std::size_t rows = std::min(L, n - row0);
+        // The panels whose first key is within reach of the group's last key (keys ascend along the slots).
+        const double bound = order.key[row0 + rows - 1] + order.reach;
+        const auto last =
+            static_cast<std::size_t>(std::upper_bound(order.key.begin(), order.key.end(), bound) - order.key.begin());
+        const std::size_t panels = std::max(g + 1, block_count(last, L));
         // Per row: the columns found so far (written branch-free, then counted), reused across panels.
         std::vector<std::uint32_t> found[L];
         std::size_t count[L] = {};
-        for (std::size_t p = g; p < groups; ++p) {
+        for (std::size_t p = g; p < panels; ++p) {
           for (std::size_t r0 = 0; r0 < L; r0 += Packed::rows) packed.block(row0 + r0, p, block + r0 * L);
           const std::size_t columns = std::min(L, n - p * L);
           for (std::size_t r = 0; r < rows; ++r) {
@@ -127,7 +140,7 @@ NeighbourRuns range_pairs(const View& view, T squared_limit, int threads) {
               std::size_t k = 0;
               for (std::size_t l = v; l < v + W; ++l) {
                 const std::size_t j = p * L + l;
-                to[k] = static_cast<std::uint32_t>(j);
+                to[k] = original[std::min(j, n - 1)];
                 k += static_cast<std::size_t>((d[l] <= squared_limit) & (j > i) & (l < columns));
               }
               count[r] += k;
@@ -140,7 +153,7 @@ NeighbourRuns range_pairs(const View& view, T squared_limit, int threads) {
         out.reserve(total);
         for (std::size_t r = 0; r < rows; ++r) {
           if (count[r] == 0) continue;
-          out.push_back(static_cast<std::uint32_t>(row0 + r));
+          out.push_back(original[row0 + r]);
           out.push_back(static_cast<std::uint32_t>(count[r]));
           out.insert(out.end(), found[r].begin(), found[r].begin() + static_cast<std::ptrdiff_t>(count[r]));
         }
