@@ -147,7 +147,10 @@ TEST_CASE("agglomerative: SciPy 1.10.1 fixtures, every route and kernel copy", "
   // Distances by the kernels (fused multiply-adds on some copies) may differ from SciPy's pdist in the last bit;
   // integer coordinates are exact everywhere.
   const double tolerance = ties ? 0.0 : 1e-13;
-  const cairn::AgglomerativeOptions options{linkage, {}};
+  // The chain on the full n × n matrix (the default at these sizes) and on the condensed one.
+  const std::size_t full_matrix_points = GENERATE(std::size_t{16384}, std::size_t{0});
+  INFO("full_matrix_points = " << full_matrix_points);
+  const cairn::AgglomerativeOptions options{linkage, {}, full_matrix_points};
   FOR_EACH_LINKAGE_KERNEL();
   const auto fast = cairn::agglomerative(f.points, options);
   check_same(fast, f.merges, tolerance);
@@ -295,6 +298,30 @@ TEST_CASE("agglomerative: the chain linkages against a naive agglomeration", "[a
   REQUIRE(got.size() == expected.size());
   for (std::size_t r = 0; r < got.size(); ++r)
     CHECK(std::abs(got[r] - expected[r]) <= 1e-12 * std::max(1.0, expected[r]));
+  CHECK(heights_of(cairn::agglomerative(x, {linkage, {}, 0})) == got);
+}
+
+TEST_CASE("agglomerative: the full-matrix and condensed chains give the same dendrogram, bit for bit",
+          "[agglomerative]") {
+  FOR_EACH_LINKAGE_KERNEL();
+  const cairn::Linkage linkage = GENERATE(cairn::Linkage::complete, cairn::Linkage::average, cairn::Linkage::ward);
+  const std::size_t n = GENERATE(17, 200, 333);
+  INFO(std::string(cairn::linkage_name(linkage)) << ", n = " << n);
+  const RowMatrix x = random_points(5 + n, n, 7);
+  // Integer points in a small range: many exact ties between distances, so the tie rules are compared too.
+  const RowMatrix tied = (x * 1.5).array().round().matrix();
+  for (const RowMatrix* data : {&x, &tied}) {
+    const auto square = cairn::agglomerative(*data, {linkage, {}});
+    const auto condensed = cairn::agglomerative(*data, {linkage, {}, 0});
+    REQUIRE(square.merges.size() == condensed.merges.size());
+    for (std::size_t r = 0; r < square.merges.size(); ++r) {
+      CHECK(square.merges[r].a == condensed.merges[r].a);
+      CHECK(square.merges[r].b == condensed.merges[r].b);
+      CHECK(square.merges[r].height == condensed.merges[r].height);
+      CHECK(square.merges[r].size == condensed.merges[r].size);
+    }
+    CHECK(heights_of(cairn::agglomerative(*data, {linkage, {2}})) == heights_of(square));
+  }
 }
 
 TEST_CASE("agglomerative: hand cases", "[agglomerative]") {

@@ -19,6 +19,7 @@
 #include "cairn/core/detail/condensed_matrix.hpp"
 #include "cairn/core/detail/kernel_isa.hpp"
 #include "cairn/core/detail/range_query.hpp"
+#include "cairn/core/detail/square_matrix.hpp"
 #include "cairn/core/error.hpp"
 #include "cairn/core/labels.hpp"
 #include "cairn/core/metric.hpp"
@@ -62,6 +63,10 @@ inline Linkage parse_linkage(std::string_view name) {
 struct AgglomerativeOptions {
   Linkage linkage = Linkage::single;  ///< SciPy's default method
   Threads threads{};                  ///< threads for the pairwise distances; the result is identical for any count
+  /// Complete, average and Ward: up to this many points the nearest-neighbour chain works on the full n × n
+  /// matrix (8·n² bytes, 200 MB at n = 5000: rows and columns both contiguous, several times faster); above it,
+  /// on the condensed n(n−1)/2 entries (half the memory). 0: always condensed. The result is the same either way.
+  std::size_t full_matrix_points = 16384;
 };
 
 /// A dendrogram of n points in SciPy's linkage-matrix layout: merge r joins clusters a and b (a < b; ids below n
@@ -140,8 +145,8 @@ concept AgglomerativeFastPath = StridedPointSet<S> && std::same_as<Metric, Eucli
 /// stable sort by height); with ties the merge order follows the same rules as SciPy's code (least index, the
 /// previous chain element first) — see docs/agglomerative.md.
 /// Time O(d·n²) for the distances plus O(n²) for the chain. Memory: single linkage O(n·d) (Prim on the kernel,
-/// one thread; a user metric O(n)); complete, average and Ward keep the condensed matrix, n(n−1)/2 doubles
-/// (100 MB at n = 5000).
+/// one thread; a user metric O(n)); complete, average and Ward keep the full n × n matrix (200 MB at n = 5000) up
+/// to options.full_matrix_points points, the condensed n(n−1)/2 doubles above.
 /// Thread safety: reentrant; the metric is called concurrently from several threads for the condensed matrix.
 /// Throws cairn::invalid_input for an empty set, inconsistent dimensions, non-finite coordinates, a negative
 /// thread count, or a negative or non-finite distance from the metric.
@@ -170,6 +175,16 @@ Dendrogram agglomerative(const S& points, AgglomerativeOptions options = {}, Met
         return detail::dendrogram_from(detail::prim_generic(n, distance), n);
       }
     }
+    const detail::LinkageUpdate rule = detail::linkage_update(options.linkage);
+    if (n <= options.full_matrix_points) {
+      detail::SquareMatrix square;
+      if constexpr (AgglomerativeFastPath<S, Metric>) {
+        square = detail::run_square_euclidean(isa, view, threads);
+      } else {
+        square = detail::square_from(n, distance, threads);
+      }
+      return detail::dendrogram_from(detail::nn_chain_square(square, rule, isa), n);
+    }
     detail::CondensedMatrix condensed;
     if constexpr (AgglomerativeFastPath<S, Metric>) {
       condensed = detail::run_condensed_euclidean(isa, view, threads);
@@ -185,7 +200,7 @@ Dendrogram agglomerative(const S& points, AgglomerativeOptions options = {}, Met
           },
           threads);
     }
-    return detail::dendrogram_from(detail::nn_chain(condensed, n, detail::linkage_update(options.linkage), isa), n);
+    return detail::dendrogram_from(detail::nn_chain(condensed, n, rule, isa), n);
   } else {
     return {};
   }
@@ -193,7 +208,8 @@ Dendrogram agglomerative(const S& points, AgglomerativeOptions options = {}, Met
 
 /// The dendrogram from a precomputed n × n distance matrix (SciPy: linkage(squareform(distances), method)).
 /// The matrix must be square, finite, non-negative, exactly symmetric, with a zero diagonal (any Eigen dense
-/// expression). Time O(n²); memory n(n−1)/2 doubles (single linkage: O(n) beyond the matrix).
+/// expression). Time O(n²); memory n² doubles up to options.full_matrix_points points, n(n−1)/2 above (single
+/// linkage: O(n) beyond the matrix).
 /// Throws cairn::invalid_input for an empty, non-square, non-finite, negative or asymmetric matrix, or a
 /// non-zero diagonal entry.
 template <class Derived>
@@ -211,6 +227,16 @@ Dendrogram agglomerative_precomputed(const Eigen::MatrixBase<Derived>& distances
                                                                                        static_cast<Eigen::Index>(j)));
                                                         }),
                                    n);
+  }
+  if (n <= options.full_matrix_points) {
+    auto square = detail::square_from(
+        n,
+        [&](std::size_t i, std::size_t j) {
+          return static_cast<double>(m(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)));
+        },
+        1);
+    return detail::dendrogram_from(
+        detail::nn_chain_square(square, detail::linkage_update(options.linkage), detail::active_kernel_isa()), n);
   }
   detail::CondensedMatrix condensed(n);
   for (std::size_t i = 0; i < n; ++i) {
@@ -237,6 +263,12 @@ inline Dendrogram agglomerative_condensed(std::span<const double> condensed, Agg
                                                                        : condensed[detail::condensed_index(n, j, i)];
                                                         }),
                                    n);
+  }
+  if (n <= options.full_matrix_points) {
+    auto square = detail::square_from(
+        n, [&](std::size_t i, std::size_t j) { return condensed[detail::condensed_index(n, i, j)]; }, 1);
+    return detail::dendrogram_from(
+        detail::nn_chain_square(square, detail::linkage_update(options.linkage), detail::active_kernel_isa()), n);
   }
   detail::CondensedMatrix copy(n);
   std::copy(condensed.begin(), condensed.end(), copy.data());

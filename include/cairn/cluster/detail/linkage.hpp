@@ -13,6 +13,8 @@
 #include "cairn/core/detail/condensed_matrix.hpp"
 #include "cairn/core/detail/kernel_isa.hpp"
 #include "cairn/core/detail/range_query.hpp"
+#include "cairn/core/detail/square_matrix.hpp"
+#include "cairn/core/parallel.hpp"
 
 namespace cairn::detail {
 
@@ -159,6 +161,137 @@ inline RawMerges nn_chain(CondensedMatrix& D, std::size_t n, LinkageUpdate rule,
       dxi = infinity;  // x is dead
     }
     at(x, y) = infinity;
+  }
+  return merges;
+}
+
+/// The square matrix from distance(i, j) (i < j, called once per pair, rows in blocks of 16 in parallel), mirrored,
+/// +∞ on the diagonal.
+template <class Distance>
+SquareMatrix square_from(std::size_t n, const Distance& distance, int threads) {
+  SquareMatrix D(n);
+  constexpr std::size_t rows = 16;
+  parallel_for(
+      block_count(n, rows),
+      [&](std::size_t b) {
+        for (std::size_t i = b * rows; i < std::min(n, (b + 1) * rows); ++i) {
+          D(i, i) = std::numeric_limits<double>::infinity();
+          for (std::size_t j = i + 1; j < n; ++j) D(i, j) = distance(i, j);
+        }
+      },
+      threads);
+  for (std::size_t i = 0; i < n; ++i) {  // the lower triangle from the upper, block by block (cache friendly)
+    for (std::size_t j0 = 0; j0 < i; j0 += 64) {
+      const std::size_t j1 = std::min(i, j0 + 64);
+      for (std::size_t j = j0; j < j1; ++j) D(i, j) = D(j, i);
+    }
+  }
+  return D;
+}
+
+#if defined(__clang__)
+#define CAIRN_DETAIL_NO_CONTRACT
+#define CAIRN_DETAIL_NO_CONTRACT_BODY _Pragma("clang fp contract(off)")
+#elif defined(__GNUC__)
+#define CAIRN_DETAIL_NO_CONTRACT __attribute__((optimize("fp-contract=off")))
+#define CAIRN_DETAIL_NO_CONTRACT_BODY
+#else
+#define CAIRN_DETAIL_NO_CONTRACT
+#define CAIRN_DETAIL_NO_CONTRACT_BODY
+#endif
+
+/// Row y ← the Lance–Williams update of rows x and y, every entry (size[i] = 0 for a dead cluster i: its value is
+/// finite garbage or +∞, never NaN from finite inputs, and the caller ignores it). The same operations as
+/// lance_williams, element by element (so the same roundings as SciPy's unfused C: no multiply-add contraction here),
+/// written as one loop per rule over contiguous rows so that the compiler vectorises it.
+CAIRN_DETAIL_NO_CONTRACT inline void lance_williams_rows(LinkageUpdate rule, const double* dx, double* dy, double d_xy,
+                                                         std::size_t size_x, std::size_t size_y, const double* size,
+                                                         std::size_t n) noexcept {
+  CAIRN_DETAIL_NO_CONTRACT_BODY
+  const auto nx = static_cast<double>(size_x);
+  const auto ny = static_cast<double>(size_y);
+  const auto nxy = static_cast<double>(size_x + size_y);
+  switch (rule) {
+    case LinkageUpdate::complete:
+      for (std::size_t i = 0; i < n; ++i) dy[i] = std::max(dx[i], dy[i]);
+      return;
+    case LinkageUpdate::average:
+      for (std::size_t i = 0; i < n; ++i) dy[i] = (nx * dx[i] + ny * dy[i]) / nxy;
+      return;
+    case LinkageUpdate::ward:
+      for (std::size_t i = 0; i < n; ++i) {
+        // lance_williams's integer sums are exact in double (sizes below 2^53), so the same values.
+        const double t = 1.0 / (nxy + size[i]);
+        const double xi = (size[i] + nx) * t * dx[i] * dx[i];
+        const double yi = (size[i] + ny) * t * dy[i] * dy[i];
+        const double xy = size[i] * t * d_xy * d_xy;
+        dy[i] = std::sqrt((xi + yi) - xy);
+      }
+      return;
+  }
+}
+
+/// nn_chain on the full symmetric matrix D (overwritten; +∞ on the diagonal): the same steps, merges and
+/// heights, but every scan reads a contiguous row (first_minimum_penalised in the copy `isa`, with +∞ added for
+/// dead clusters, so a dead cluster's column is never written) and the update reads and writes rows; per merge
+/// one column is written, y's, mirrored from its new row for the live clusters. O(n²) time, n × stride doubles
+/// (D) and O(n) more.
+inline RawMerges nn_chain_square(SquareMatrix& D, LinkageUpdate rule, kernel_isa isa) {
+  constexpr double infinity = std::numeric_limits<double>::infinity();
+  const std::size_t n = D.points();
+  RawMerges merges;
+  merges.a.resize(n - 1);
+  merges.b.resize(n - 1);
+  merges.height.resize(n - 1);
+  std::vector<std::size_t> size(n, 1);
+  std::vector<double> size_d(n, 1.0);   // the sizes as doubles, 0 for a dead cluster
+  std::vector<double> penalty(n, 0.0);  // +∞ for a dead cluster
+  std::vector<std::size_t> live(n);     // the live clusters, ascending
+  std::iota(live.begin(), live.end(), std::size_t{0});
+  std::vector<std::size_t> chain;
+  chain.reserve(n);
+  for (std::size_t k = 0; k + 1 < n; ++k) {
+    if (chain.empty()) chain.push_back(live.front());
+    std::size_t x = 0, y = 0;
+    double current = infinity;
+    for (;;) {
+      x = chain.back();
+      const bool has_previous = chain.size() > 1;
+      if (has_previous) {
+        y = chain[chain.size() - 2];
+        current = D(x, y);
+      } else {
+        current = infinity;
+      }
+      // x itself holds +∞, dead clusters are penalised to +∞: the first least entry of the row, if below current,
+      // is SciPy's choice (least index among equals, the previous chain element kept unless another is strictly
+      // nearer).
+      double least = infinity;
+      const std::size_t at_least = run_first_minimum_penalised(isa, D.row(x), penalty.data(), n, least);
+      if (least < current) {
+        current = least;
+        y = at_least;
+      }
+      if (has_previous && y == chain[chain.size() - 2]) break;
+      chain.push_back(y);
+    }
+    chain.resize(chain.size() - 2);
+    if (x > y) std::swap(x, y);
+    const std::size_t nx = size[x], ny = size[y];
+    merges.a[k] = x;
+    merges.b[k] = y;
+    merges.height[k] = current;
+    size[x] = 0;
+    size_d[x] = 0.0;
+    penalty[x] = infinity;
+    live.erase(std::lower_bound(live.begin(), live.end(), x));
+    // Row y for every column (the dead ones get values never read: they are penalised).
+    lance_williams_rows(rule, D.row(x), D.row(y), current, nx, ny, size_d.data(), n);
+    size[y] = nx + ny;
+    size_d[y] = static_cast<double>(nx + ny);
+    D(y, y) = infinity;
+    const double* row_y = D.row(y);
+    for (const std::size_t i : live) D(i, y) = row_y[i];
   }
   return merges;
 }

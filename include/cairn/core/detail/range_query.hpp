@@ -21,6 +21,7 @@
 #include "cairn/core/detail/packed_euclidean.hpp"
 #include "cairn/core/detail/projection_order.hpp"
 #include "cairn/core/detail/simd.hpp"
+#include "cairn/core/detail/square_matrix.hpp"
 #include "cairn/core/parallel.hpp"
 
 namespace cairn::detail {
@@ -67,11 +68,23 @@ CondensedMatrix run_condensed_euclidean(kernel_isa isa, const View& view, int th
   CAIRN_DETAIL_KERNEL_DISPATCH(isa, condensed_euclidean(view, threads))
 }
 
+/// square_euclidean in the copy `isa` names.
+template <class View>
+SquareMatrix run_square_euclidean(kernel_isa isa, const View& view, int threads) {
+  CAIRN_DETAIL_KERNEL_DISPATCH(isa, square_euclidean(view, threads))
+}
+
 /// prim_sequence in the copy `isa` names.
 template <class View>
 void run_prim_sequence(kernel_isa isa, const View& view, std::vector<std::size_t>& from, std::vector<std::size_t>& to,
                        std::vector<double>& height) {
   CAIRN_DETAIL_KERNEL_DISPATCH(isa, prim_sequence(view, from, to, height))
+}
+
+/// first_minimum_penalised in the copy `isa` names.
+inline std::size_t run_first_minimum_penalised(kernel_isa isa, const double* values, const double* penalty,
+                                               std::size_t count, double& least) {
+  CAIRN_DETAIL_KERNEL_DISPATCH(isa, first_minimum_penalised(values, penalty, count, least))
 }
 
 /// first_minimum in the copy `isa` names.
@@ -194,6 +207,41 @@ CondensedMatrix condensed_euclidean(const View& view, int threads) {
       },
       threads);
   return condensed;
+}
+
+/// The full symmetric Euclidean distance matrix of view's points in double, the same values as
+/// condensed_euclidean's: row group g against every panel, so each task writes whole rows of its own (contiguous,
+/// no shared cache lines) at twice the arithmetic; the kernel rounds δ(a, b) and δ(b, a) the same
+/// (PackedEuclidean::symmetric), so the matrix is exactly symmetric. +∞ on the diagonal (what the
+/// nearest-neighbour chain wants). O(d·n²) time; n × stride doubles.
+template <class View>
+SquareMatrix square_euclidean(const View& view, int threads) {
+  using Packed = PackedEuclidean<double, false>;
+  static_assert(Packed::symmetric);
+  constexpr std::size_t L = density_lanes;
+  const std::size_t n = view.size();
+  SquareMatrix square(n);
+  Packed packed(n, view.dimension());
+  packed.pack(view, nullptr);
+  const std::size_t groups = block_count(n, L);
+  parallel_for(
+      groups,
+      [&](std::size_t g) {
+        alignas(64) double block[L * L];
+        const std::size_t row0 = g * L;
+        const std::size_t rows = std::min(L, n - row0);
+        for (std::size_t p = 0; p < groups; ++p) {
+          for (std::size_t r0 = 0; r0 < L; r0 += Packed::rows) packed.block(row0 + r0, p, block + r0 * L);
+          const std::size_t columns = std::min(L, n - p * L);
+          for (std::size_t r = 0; r < rows; ++r) {
+            double* row = square.row(row0 + r) + p * L;
+            for (std::size_t l = 0; l < columns; ++l) row[l] = block[r * L + l];
+          }
+        }
+        for (std::size_t r = 0; r < rows; ++r) square(row0 + r, row0 + r) = std::numeric_limits<double>::infinity();
+      },
+      threads);
+  return square;
 }
 
 /// Prim's algorithm from point 0 on the complete Euclidean graph of view's points (distances in double),
@@ -319,6 +367,43 @@ std::size_t first_minimum(const T* values, std::size_t count, T& least) {
   least = m;
   for (std::size_t t = 0; t < count; ++t) {
     if (values[t] == m) return t;
+  }
+  return count;
+}
+
+/// first_minimum of values[t] + penalty[t] (penalty 0 or +∞: the sum is then exactly values[t] or +∞), no NaN:
+/// the least in `least` and the first index holding it; count when count = 0. Exact, so every copy agrees.
+template <class T = double>  // T a parameter so that V's mask operations are looked up late
+std::size_t first_minimum_penalised(const T* values, const T* penalty, std::size_t count, T& least) {
+  using V = simd::Vec<T>;
+  constexpr std::size_t W = V::width;
+  T m = std::numeric_limits<T>::infinity();
+  std::size_t s = 0;
+  if constexpr (W > 1) {
+    constexpr std::size_t U = 4;  // independent registers
+    if (count >= U * W) {
+      typename V::type acc[U];
+      for (std::size_t u = 0; u < U; ++u) acc[u] = V::set1(m);
+      const typename V::type one = V::set1(T(1));
+      for (; s + U * W <= count; s += U * W) {
+        for (std::size_t u = 0; u < U; ++u) {
+          // penalty·1 + value: the product is exact, so fused or not this is the exact sum value + penalty.
+          const typename V::type v = V::mul_add(V::load(penalty + s + u * W), one, V::load(values + s + u * W));
+          acc[u] = V::select(V::less(v, acc[u]), v, acc[u]);
+        }
+      }
+      alignas(64) T lanes[U * W];
+      for (std::size_t u = 0; u < U; ++u) V::store(lanes + u * W, acc[u]);
+      for (std::size_t l = 0; l < U * W; ++l) m = lanes[l] < m ? lanes[l] : m;
+    }
+  }
+  for (std::size_t t = s; t < count; ++t) {
+    const T v = values[t] + penalty[t];
+    m = v < m ? v : m;
+  }
+  least = m;
+  for (std::size_t t = 0; t < count; ++t) {
+    if (values[t] + penalty[t] == m) return t;
   }
   return count;
 }
