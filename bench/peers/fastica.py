@@ -43,12 +43,15 @@ def write_csv(path, m, prefix):
                comments="")
 
 
+CLOCK = time.perf_counter  # --cpu: time.process_time (every thread of the process; for a loaded machine)
+
+
 def best_of(repeats, fit):
     best, result = float("inf"), None
     for _ in range(repeats):
-        start = time.perf_counter()
+        start = CLOCK()
         result = fit()
-        best = min(best, time.perf_counter() - start)
+        best = min(best, CLOCK() - start)
     return best, result
 
 
@@ -59,8 +62,13 @@ def main():
     parser.add_argument("--rounds", type=int, default=3)
     parser.add_argument("--repeats", type=int, default=3)
     parser.add_argument("--threads", type=int, default=1)
+    parser.add_argument("--cpu", action="store_true",
+                        help="CPU time instead of wall time on both sides (run pinned: taskset -c 1)")
     parser.add_argument("--keep", default=None, help="folder for the CSV files (default: a temporary one)")
     args = parser.parse_args()
+    global CLOCK
+    if args.cpu:
+        CLOCK = time.process_time
     folder = args.keep or tempfile.mkdtemp(prefix="cairn_fastica_")
     os.makedirs(folder, exist_ok=True)
     x, w_init = generate()
@@ -83,8 +91,9 @@ def main():
                               "--benchmark_format=json", "--benchmark_repetitions=%d" % args.repeats],
                              env=env, check=True, capture_output=True, text=True).stdout
         runs = [b for b in json.loads(out)["benchmarks"] if b.get("run_type") == "iteration"]
-        cairn_ica = min(b["real_time"] for b in runs if b["name"].startswith("BM_FastIca")) / 1e3
-        cairn_pca = min(b["real_time"] for b in runs if b["name"].startswith("BM_Pca")) / 1e3
+        key = "cpu_time" if args.cpu else "real_time"
+        cairn_ica = min(b[key] for b in runs if b["name"].startswith("BM_FastIca")) / 1e3
+        cairn_pca = min(b[key] for b in runs if b["name"].startswith("BM_Pca")) / 1e3
         rows.append((t_ica, cairn_ica, t_pca, cairn_pca))
         print("round %d: FastICA sklearn %.3f s, cairn %.4f s (%.1fx); PCA sklearn %.4f s, cairn %.4f s (%.1fx)" %
               (r + 1, t_ica, cairn_ica, t_ica / cairn_ica, t_pca, cairn_pca, t_pca / cairn_pca), flush=True)

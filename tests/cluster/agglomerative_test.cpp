@@ -466,3 +466,35 @@ TEST_CASE("agglomerative: bad input", "[agglomerative]") {
   CHECK(invalid_input_message([] { cairn::parse_linkage("median"); }) ==
         "cairn::parse_linkage: name = median: must be one of single, complete, average, ward");
 }
+
+TEST_CASE("agglomerative: the full-matrix chain's kernels equal the scalar copy on every kernel copy",
+          "[agglomerative]") {
+  using cairn::detail::kernel_isa;
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  cairn::Rng rng(4242);
+  for (const std::size_t count : {std::size_t{0}, std::size_t{1}, std::size_t{7}, std::size_t{33}, std::size_t{100}}) {
+    std::vector<double> values(count), penalty(count);
+    for (std::size_t t = 0; t < count; ++t) {
+      values[t] = static_cast<double>(cairn::uniform_index(rng, 5));  // many ties
+      penalty[t] = cairn::uniform_index(rng, 3) == 0 ? inf : 0.0;
+    }
+    if (count > 0) values[count - 1] = 0.0;  // the least value also at the end
+    double least_scalar = 0.0;
+    const std::size_t at_scalar = cairn::detail::run_first_minimum_penalised(kernel_isa::scalar, values.data(),
+                                                                             penalty.data(), count, least_scalar);
+    std::vector<double> roots(values.begin(), values.end());
+    for (auto& v : roots) v = v * 1.37 + 0.11;
+    std::vector<double> roots_scalar = roots;
+    cairn::detail::run_sqrt_in_place(kernel_isa::scalar, roots_scalar.data(), count);
+    for (std::size_t t = 0; t < count; ++t) CHECK(roots_scalar[t] == std::sqrt(roots[t]));
+    for (const kernel_isa isa : linkage_kernel_isas()) {
+      INFO("isa " << cairn::detail::kernel_isa_name(isa) << ", count " << count);
+      double least = 0.0;
+      CHECK(cairn::detail::run_first_minimum_penalised(isa, values.data(), penalty.data(), count, least) == at_scalar);
+      CHECK(least == least_scalar);
+      std::vector<double> r = roots;
+      cairn::detail::run_sqrt_in_place(isa, r.data(), count);
+      CHECK(r == roots_scalar);
+    }
+  }
+}

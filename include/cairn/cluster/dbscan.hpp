@@ -184,7 +184,8 @@ inline EpsilonNeighbourhoods neighbourhoods_from_pairs(std::size_t n, const Neig
 /// among its core neighbours' clusters; everything else is noise (cairn::noise_label). This is exactly what
 /// scikit-learn 1.2.1's DBSCAN returns (its depth-first expansion reaches a shared border point first from the
 /// cluster numbered first); noise_label stands for scikit-learn's −1.
-/// Time O(d·n²/2) (the kernel and the generic path; the grid O(n·m) for m points in the 3^d cells around a
+/// Time O(d·n²/2) (the generic path; the kernel at most that, O(d·m + n log n) for the m pairs its projection sweep
+/// reaches; the grid O(n·m) for m points in the 3^d cells around a
 /// point). Memory O(n + pairs) for the neighbour pairs (two indices each), never an n × n matrix.
 /// Thread safety: reentrant. The result is identical for any thread count.
 /// Throws cairn::invalid_input for an empty set, inconsistent dimensions, non-finite coordinates, ε < 0 or not

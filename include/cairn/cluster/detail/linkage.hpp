@@ -203,10 +203,11 @@ SquareMatrix square_from(std::size_t n, const Distance& distance, int threads) {
 /// Row y ← the Lance–Williams update of rows x and y, every entry (size[i] = 0 for a dead cluster i: its value is
 /// finite garbage or +∞, never NaN from finite inputs, and the caller ignores it). The same operations as
 /// lance_williams, element by element (so the same roundings as SciPy's unfused C: no multiply-add contraction here),
-/// written as one loop per rule over contiguous rows so that the compiler vectorises it.
+/// written as one loop per rule over contiguous rows so that the compiler vectorises it; Ward's square roots by the
+/// copy `isa` (std::sqrt may set errno, which keeps the compiler from vectorising it).
 CAIRN_DETAIL_NO_CONTRACT inline void lance_williams_rows(LinkageUpdate rule, const double* dx, double* dy, double d_xy,
                                                          std::size_t size_x, std::size_t size_y, const double* size,
-                                                         std::size_t n) noexcept {
+                                                         std::size_t n, kernel_isa isa) {
   CAIRN_DETAIL_NO_CONTRACT_BODY
   const auto nx = static_cast<double>(size_x);
   const auto ny = static_cast<double>(size_y);
@@ -225,8 +226,9 @@ CAIRN_DETAIL_NO_CONTRACT inline void lance_williams_rows(LinkageUpdate rule, con
         const double xi = (size[i] + nx) * t * dx[i] * dx[i];
         const double yi = (size[i] + ny) * t * dy[i] * dy[i];
         const double xy = size[i] * t * d_xy * d_xy;
-        dy[i] = std::sqrt((xi + yi) - xy);
+        dy[i] = (xi + yi) - xy;
       }
+      run_sqrt_in_place(isa, dy, n);
       return;
   }
 }
@@ -234,8 +236,10 @@ CAIRN_DETAIL_NO_CONTRACT inline void lance_williams_rows(LinkageUpdate rule, con
 /// nn_chain on the full symmetric matrix D (overwritten; +∞ on the diagonal): the same steps, merges and
 /// heights, but every scan reads a contiguous row (first_minimum_penalised in the copy `isa`, with +∞ added for
 /// dead clusters, so a dead cluster's column is never written) and the update reads and writes rows; per merge
-/// one column is written, y's, mirrored from its new row for the live clusters. O(n²) time, n × stride doubles
-/// (D) and O(n) more.
+/// one column is written, y's, mirrored from its new row for the live clusters. When half the slots are dead the
+/// matrix is compacted in place to the live clusters (order kept, so "least index" still means the least
+/// cluster), which keeps the rows short and, towards the end, the whole matrix in cache. O(n²) time, the n ×
+/// stride doubles of D and O(n) more.
 inline RawMerges nn_chain_square(SquareMatrix& D, LinkageUpdate rule, kernel_isa isa) {
   constexpr double infinity = std::numeric_limits<double>::infinity();
   const std::size_t n = D.points();
@@ -243,13 +247,20 @@ inline RawMerges nn_chain_square(SquareMatrix& D, LinkageUpdate rule, kernel_isa
   merges.a.resize(n - 1);
   merges.b.resize(n - 1);
   merges.height.resize(n - 1);
+  // Slots 0 … m−1, slot s holding cluster id[s] (ascending), row s at base + s·stride.
+  double* const base = D.row(0);
+  std::size_t stride = D.stride();
+  std::size_t m = n;
+  std::vector<std::size_t> id(n);
+  std::iota(id.begin(), id.end(), std::size_t{0});
   std::vector<std::size_t> size(n, 1);
-  std::vector<double> size_d(n, 1.0);   // the sizes as doubles, 0 for a dead cluster
-  std::vector<double> penalty(n, 0.0);  // +∞ for a dead cluster
-  std::vector<std::size_t> live(n);     // the live clusters, ascending
+  std::vector<double> size_d(n, 1.0);   // the sizes as doubles, 0 for a dead slot
+  std::vector<double> penalty(n, 0.0);  // +∞ for a dead slot
+  std::vector<std::size_t> live(n);     // the live slots, ascending
   std::iota(live.begin(), live.end(), std::size_t{0});
-  std::vector<std::size_t> chain;
+  std::vector<std::size_t> chain;  // slots
   chain.reserve(n);
+  const auto row = [&](std::size_t s) { return base + s * stride; };
   for (std::size_t k = 0; k + 1 < n; ++k) {
     if (chain.empty()) chain.push_back(live.front());
     std::size_t x = 0, y = 0;
@@ -259,15 +270,15 @@ inline RawMerges nn_chain_square(SquareMatrix& D, LinkageUpdate rule, kernel_isa
       const bool has_previous = chain.size() > 1;
       if (has_previous) {
         y = chain[chain.size() - 2];
-        current = D(x, y);
+        current = row(x)[y];
       } else {
         current = infinity;
       }
-      // x itself holds +∞, dead clusters are penalised to +∞: the first least entry of the row, if below current,
-      // is SciPy's choice (least index among equals, the previous chain element kept unless another is strictly
+      // x itself holds +∞, dead slots are penalised to +∞: the first least entry of the row, if below current, is
+      // SciPy's choice (least index among equals, the previous chain element kept unless another is strictly
       // nearer).
       double least = infinity;
-      const std::size_t at_least = run_first_minimum_penalised(isa, D.row(x), penalty.data(), n, least);
+      const std::size_t at_least = run_first_minimum_penalised(isa, row(x), penalty.data(), m, least);
       if (least < current) {
         current = least;
         y = at_least;
@@ -278,20 +289,43 @@ inline RawMerges nn_chain_square(SquareMatrix& D, LinkageUpdate rule, kernel_isa
     chain.resize(chain.size() - 2);
     if (x > y) std::swap(x, y);
     const std::size_t nx = size[x], ny = size[y];
-    merges.a[k] = x;
-    merges.b[k] = y;
+    merges.a[k] = id[x];
+    merges.b[k] = id[y];
     merges.height[k] = current;
     size[x] = 0;
     size_d[x] = 0.0;
     penalty[x] = infinity;
     live.erase(std::lower_bound(live.begin(), live.end(), x));
     // Row y for every column (the dead ones get values never read: they are penalised).
-    lance_williams_rows(rule, D.row(x), D.row(y), current, nx, ny, size_d.data(), n);
+    lance_williams_rows(rule, row(x), row(y), current, nx, ny, size_d.data(), m, isa);
     size[y] = nx + ny;
     size_d[y] = static_cast<double>(nx + ny);
-    D(y, y) = infinity;
-    const double* row_y = D.row(y);
-    for (const std::size_t i : live) D(i, y) = row_y[i];
+    row(y)[y] = infinity;
+    const double* row_y = row(y);
+    for (const std::size_t i : live) row(i)[y] = row_y[i];
+    if (live.size() >= 64 && 2 * live.size() <= m) {
+      // Compact: live slot live[r] becomes slot r, rows of live.size() entries padded to 8. In place: every entry
+      // moves to a lower address, and rows and entries are moved in ascending order.
+      const std::size_t m2 = live.size();
+      const std::size_t stride2 = (m2 + 7) / 8 * 8;
+      std::vector<std::size_t> slot_of(m, m);
+      for (std::size_t r = 0; r < m2; ++r) slot_of[live[r]] = r;
+      for (std::size_t r = 0; r < m2; ++r) {
+        const double* from = row(live[r]);
+        double* to = base + r * stride2;
+        for (std::size_t c = 0; c < m2; ++c) to[c] = from[live[c]];
+      }
+      for (std::size_t r = 0; r < m2; ++r) {
+        id[r] = id[live[r]];
+        size[r] = size[live[r]];
+        size_d[r] = size_d[live[r]];
+        penalty[r] = 0.0;
+      }
+      for (std::size_t& c : chain) c = slot_of[c];
+      std::iota(live.begin(), live.end(), std::size_t{0});
+      m = m2;
+      stride = stride2;
+    }
   }
   return merges;
 }

@@ -81,6 +81,11 @@ void run_prim_sequence(kernel_isa isa, const View& view, std::vector<std::size_t
   CAIRN_DETAIL_KERNEL_DISPATCH(isa, prim_sequence(view, from, to, height))
 }
 
+/// sqrt_in_place in the copy `isa` names.
+inline void run_sqrt_in_place(kernel_isa isa, double* values, std::size_t count) {
+  CAIRN_DETAIL_KERNEL_DISPATCH(isa, sqrt_in_place(values, count))
+}
+
 /// first_minimum_penalised in the copy `isa` names.
 inline std::size_t run_first_minimum_penalised(kernel_isa isa, const double* values, const double* penalty,
                                                std::size_t count, double& least) {
@@ -369,6 +374,18 @@ std::size_t first_minimum(const T* values, std::size_t count, T& least) {
     if (values[t] == m) return t;
   }
   return count;
+}
+
+/// values[t] ← √values[t] for t < count (correctly rounded in every copy, so the same values as std::sqrt).
+template <class T = double>  // T a parameter so that V's operations are looked up late
+void sqrt_in_place(T* values, std::size_t count) {
+  using V = simd::Vec<T>;
+  constexpr std::size_t W = V::width;
+  std::size_t t = 0;
+  if constexpr (W > 1) {
+    for (; t + W <= count; t += W) V::store(values + t, V::sqrt(V::load(values + t)));
+  }
+  for (; t < count; ++t) values[t] = std::sqrt(values[t]);
 }
 
 /// first_minimum of values[t] + penalty[t] (penalty 0 or +∞: the sum is then exactly values[t] or +∞), no NaN:
