@@ -19,7 +19,9 @@
 #include "cairn/core/detail/kernel_isa.hpp"
 #include "cairn/core/detail/neighbour_runs.hpp"
 #include "cairn/core/detail/packed_euclidean.hpp"
+#include "cairn/core/detail/projection_order.hpp"
 #include "cairn/core/detail/simd.hpp"
+#include "cairn/core/detail/square_matrix.hpp"
 #include "cairn/core/parallel.hpp"
 
 namespace cairn::detail {
@@ -66,11 +68,28 @@ CondensedMatrix run_condensed_euclidean(kernel_isa isa, const View& view, int th
   CAIRN_DETAIL_KERNEL_DISPATCH(isa, condensed_euclidean(view, threads))
 }
 
+/// square_euclidean in the copy `isa` names.
+template <class View>
+SquareMatrix run_square_euclidean(kernel_isa isa, const View& view, int threads) {
+  CAIRN_DETAIL_KERNEL_DISPATCH(isa, square_euclidean(view, threads))
+}
+
 /// prim_sequence in the copy `isa` names.
 template <class View>
 void run_prim_sequence(kernel_isa isa, const View& view, std::vector<std::size_t>& from, std::vector<std::size_t>& to,
                        std::vector<double>& height) {
   CAIRN_DETAIL_KERNEL_DISPATCH(isa, prim_sequence(view, from, to, height))
+}
+
+/// sqrt_in_place in the copy `isa` names.
+inline void run_sqrt_in_place(kernel_isa isa, double* values, std::size_t count) {
+  CAIRN_DETAIL_KERNEL_DISPATCH(isa, sqrt_in_place(values, count))
+}
+
+/// first_minimum_penalised in the copy `isa` names.
+inline std::size_t run_first_minimum_penalised(kernel_isa isa, const double* values, const double* penalty,
+                                               std::size_t count, double& least) {
+  CAIRN_DETAIL_KERNEL_DISPATCH(isa, first_minimum_penalised(values, penalty, count, least))
 }
 
 /// first_minimum in the copy `isa` names.
@@ -85,11 +104,14 @@ inline std::size_t run_first_minimum(kernel_isa isa, const double* values, std::
 
 namespace cairn::detail::CAIRN_KERNEL_NS {
 
-/// Every pair {i, j}, i < j, of view's points whose squared Euclidean distance (summed in T as PackedEuclidean
-/// does) is ≤ squared_limit, as neighbour runs (neighbour_runs.hpp): one block per row group g (rows 16g … 16g+15
-/// against columns from 16g on), one run [i, count, j …] per row with at least one pair, j ascending. Row groups run
-/// in parallel; the result does not depend on the thread count. O(d·n²/2) time, O(n·d + pairs) memory (4 bytes a
-/// pair). Requires n < 2^32.
+/// Every pair {i, j}, i ≠ j, of view's points whose squared Euclidean distance (summed in T as PackedEuclidean
+/// does) is ≤ squared_limit, as neighbour runs (neighbour_runs.hpp). The points are swept in the order of their
+/// projection on a direction of large spread (projection_order.hpp): row group g (slots 16g … 16g+15 of that
+/// order) is compared with the panels from 16g on only as far as the projections can be within the limit, so
+/// the pairs skipped are exactly pairs beyond it (the bound includes every rounding). One block per row group,
+/// one run [i, count, j …] per row with at least one pair (original indices, j in sweep order). Row groups run
+/// in parallel; the result does not depend on the thread count. O(d·m + n·d + n log n) time for the m pairs the
+/// sweep reaches (at most n²/2), O(n·d + pairs) memory (4 bytes a pair). Requires n < 2^32.
 template <class T, class View>
 NeighbourRuns range_pairs(const View& view, T squared_limit, int threads) {
   using V = simd::Vec<T>;
@@ -97,8 +119,12 @@ NeighbourRuns range_pairs(const View& view, T squared_limit, int threads) {
   constexpr std::size_t L = density_lanes;
   constexpr std::size_t W = V::width;
   const std::size_t n = view.size();
+  const ProjectionOrder order = projection_order(view, static_cast<double>(squared_limit),
+                                                 static_cast<double>(std::numeric_limits<T>::epsilon()));
   Packed packed(n, view.dimension());
-  packed.pack(view, nullptr);
+  packed.pack(view, order.index.data());
+  std::vector<std::uint32_t> original(n);
+  for (std::size_t s = 0; s < n; ++s) original[s] = static_cast<std::uint32_t>(order.index[s]);
   const std::size_t groups = block_count(n, L);
   NeighbourRuns runs(groups);
   const T above = std::nextafter(squared_limit, std::numeric_limits<T>::infinity());  // s ≤ limit ⟺ s < above
@@ -108,10 +134,15 @@ NeighbourRuns range_pairs(const View& view, T squared_limit, int threads) {
         alignas(64) T block[L * L];
         const std::size_t row0 = g * L;
         const std::size_t rows = std::min(L, n - row0);
+        // The panels whose first key is within reach of the group's last key (keys ascend along the slots).
+        const double bound = order.key[row0 + rows - 1] + order.reach;
+        const auto last =
+            static_cast<std::size_t>(std::upper_bound(order.key.begin(), order.key.end(), bound) - order.key.begin());
+        const std::size_t panels = std::max(g + 1, block_count(last, L));
         // Per row: the columns found so far (written branch-free, then counted), reused across panels.
         std::vector<std::uint32_t> found[L];
         std::size_t count[L] = {};
-        for (std::size_t p = g; p < groups; ++p) {
+        for (std::size_t p = g; p < panels; ++p) {
           for (std::size_t r0 = 0; r0 < L; r0 += Packed::rows) packed.block(row0 + r0, p, block + r0 * L);
           const std::size_t columns = std::min(L, n - p * L);
           for (std::size_t r = 0; r < rows; ++r) {
@@ -127,7 +158,7 @@ NeighbourRuns range_pairs(const View& view, T squared_limit, int threads) {
               std::size_t k = 0;
               for (std::size_t l = v; l < v + W; ++l) {
                 const std::size_t j = p * L + l;
-                to[k] = static_cast<std::uint32_t>(j);
+                to[k] = original[std::min(j, n - 1)];
                 k += static_cast<std::size_t>((d[l] <= squared_limit) & (j > i) & (l < columns));
               }
               count[r] += k;
@@ -140,7 +171,7 @@ NeighbourRuns range_pairs(const View& view, T squared_limit, int threads) {
         out.reserve(total);
         for (std::size_t r = 0; r < rows; ++r) {
           if (count[r] == 0) continue;
-          out.push_back(static_cast<std::uint32_t>(row0 + r));
+          out.push_back(original[row0 + r]);
           out.push_back(static_cast<std::uint32_t>(count[r]));
           out.insert(out.end(), found[r].begin(), found[r].begin() + static_cast<std::ptrdiff_t>(count[r]));
         }
@@ -181,6 +212,41 @@ CondensedMatrix condensed_euclidean(const View& view, int threads) {
       },
       threads);
   return condensed;
+}
+
+/// The full symmetric Euclidean distance matrix of view's points in double, the same values as
+/// condensed_euclidean's: row group g against every panel, so each task writes whole rows of its own (contiguous,
+/// no shared cache lines) at twice the arithmetic; the kernel rounds δ(a, b) and δ(b, a) the same
+/// (PackedEuclidean::symmetric), so the matrix is exactly symmetric. +∞ on the diagonal (what the
+/// nearest-neighbour chain wants). O(d·n²) time; n × stride doubles.
+template <class View>
+SquareMatrix square_euclidean(const View& view, int threads) {
+  using Packed = PackedEuclidean<double, false>;
+  static_assert(Packed::symmetric);
+  constexpr std::size_t L = density_lanes;
+  const std::size_t n = view.size();
+  SquareMatrix square(n);
+  Packed packed(n, view.dimension());
+  packed.pack(view, nullptr);
+  const std::size_t groups = block_count(n, L);
+  parallel_for(
+      groups,
+      [&](std::size_t g) {
+        alignas(64) double block[L * L];
+        const std::size_t row0 = g * L;
+        const std::size_t rows = std::min(L, n - row0);
+        for (std::size_t p = 0; p < groups; ++p) {
+          for (std::size_t r0 = 0; r0 < L; r0 += Packed::rows) packed.block(row0 + r0, p, block + r0 * L);
+          const std::size_t columns = std::min(L, n - p * L);
+          for (std::size_t r = 0; r < rows; ++r) {
+            double* row = square.row(row0 + r) + p * L;
+            for (std::size_t l = 0; l < columns; ++l) row[l] = block[r * L + l];
+          }
+        }
+        for (std::size_t r = 0; r < rows; ++r) square(row0 + r, row0 + r) = std::numeric_limits<double>::infinity();
+      },
+      threads);
+  return square;
 }
 
 /// Prim's algorithm from point 0 on the complete Euclidean graph of view's points (distances in double),
@@ -306,6 +372,55 @@ std::size_t first_minimum(const T* values, std::size_t count, T& least) {
   least = m;
   for (std::size_t t = 0; t < count; ++t) {
     if (values[t] == m) return t;
+  }
+  return count;
+}
+
+/// values[t] ← √values[t] for t < count (correctly rounded in every copy, so the same values as std::sqrt).
+template <class T = double>  // T a parameter so that V's operations are looked up late
+void sqrt_in_place(T* values, std::size_t count) {
+  using V = simd::Vec<T>;
+  constexpr std::size_t W = V::width;
+  std::size_t t = 0;
+  if constexpr (W > 1) {
+    for (; t + W <= count; t += W) V::store(values + t, V::sqrt(V::load(values + t)));
+  }
+  for (; t < count; ++t) values[t] = std::sqrt(values[t]);
+}
+
+/// first_minimum of values[t] + penalty[t] (penalty 0 or +∞: the sum is then exactly values[t] or +∞), no NaN:
+/// the least in `least` and the first index holding it; count when count = 0. Exact, so every copy agrees.
+template <class T = double>  // T a parameter so that V's mask operations are looked up late
+std::size_t first_minimum_penalised(const T* values, const T* penalty, std::size_t count, T& least) {
+  using V = simd::Vec<T>;
+  constexpr std::size_t W = V::width;
+  T m = std::numeric_limits<T>::infinity();
+  std::size_t s = 0;
+  if constexpr (W > 1) {
+    constexpr std::size_t U = 4;  // independent registers
+    if (count >= U * W) {
+      typename V::type acc[U];
+      for (std::size_t u = 0; u < U; ++u) acc[u] = V::set1(m);
+      const typename V::type one = V::set1(T(1));
+      for (; s + U * W <= count; s += U * W) {
+        for (std::size_t u = 0; u < U; ++u) {
+          // penalty·1 + value: the product is exact, so fused or not this is the exact sum value + penalty.
+          const typename V::type v = V::mul_add(V::load(penalty + s + u * W), one, V::load(values + s + u * W));
+          acc[u] = V::select(V::less(v, acc[u]), v, acc[u]);
+        }
+      }
+      alignas(64) T lanes[U * W];
+      for (std::size_t u = 0; u < U; ++u) V::store(lanes + u * W, acc[u]);
+      for (std::size_t l = 0; l < U * W; ++l) m = lanes[l] < m ? lanes[l] : m;
+    }
+  }
+  for (std::size_t t = s; t < count; ++t) {
+    const T v = values[t] + penalty[t];
+    m = v < m ? v : m;
+  }
+  least = m;
+  for (std::size_t t = 0; t < count; ++t) {
+    if (values[t] + penalty[t] == m) return t;
   }
   return count;
 }
