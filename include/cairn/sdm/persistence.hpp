@@ -19,6 +19,7 @@
 #include <utility>
 #include <vector>
 
+#include "cairn/core/detail/binary_format.hpp"
 #include "cairn/core/error.hpp"
 #include "cairn/sdm/bits.hpp"
 #include "cairn/sdm/memory.hpp"
@@ -74,45 +75,10 @@ inline constexpr std::uint32_t sdm_byte_order_mark = 0x01020304U;
 inline constexpr std::uint64_t sdm_max_bits = std::uint64_t{1} << 32;
 inline constexpr std::uint64_t sdm_max_metadata = std::uint64_t{1} << 24;
 
-/// CRC-32 (reflected polynomial 0xEDB88320, initial and final XOR 0xFFFFFFFF: zlib's crc32), incremental.
-class Crc32 {
- public:
-  void update(const unsigned char* data, std::size_t size) noexcept {
-    static const std::array<std::uint32_t, 256> table = [] {
-      std::array<std::uint32_t, 256> t{};
-      for (std::uint32_t i = 0; i < 256; ++i) {
-        std::uint32_t c = i;
-        for (int k = 0; k < 8; ++k) c = (c & 1U) != 0 ? 0xEDB88320U ^ (c >> 1) : c >> 1;
-        t[i] = c;
-      }
-      return t;
-    }();
-    std::uint32_t c = state_;
-    for (std::size_t i = 0; i < size; ++i) c = table[(c ^ data[i]) & 0xffU] ^ (c >> 8);
-    state_ = c;
-  }
-  [[nodiscard]] std::uint32_t value() const noexcept { return state_ ^ 0xFFFFFFFFU; }
-
- private:
-  std::uint32_t state_ = 0xFFFFFFFFU;
-};
-
-template <class T>
-void put_le(unsigned char* out, T value) noexcept {
-  using U = std::make_unsigned_t<std::conditional_t<std::is_floating_point_v<T>,
-                                                    std::conditional_t<sizeof(T) == 4, std::int32_t, std::int64_t>, T>>;
-  const U u = std::bit_cast<U>(value);
-  for (std::size_t i = 0; i < sizeof(T); ++i) out[i] = static_cast<unsigned char>((u >> (8 * i)) & 0xffU);
-}
-
-template <class T>
-T get_le(const unsigned char* in) noexcept {
-  using U = std::make_unsigned_t<std::conditional_t<std::is_floating_point_v<T>,
-                                                    std::conditional_t<sizeof(T) == 4, std::int32_t, std::int64_t>, T>>;
-  U u = 0;
-  for (std::size_t i = 0; i < sizeof(T); ++i) u = static_cast<U>(u | (static_cast<U>(in[i]) << (8 * i)));
-  return std::bit_cast<T>(u);
-}
+// CRC-32 and little-endian integers/floats: shared with the other binary formats (core/detail/binary_format.hpp).
+using binary_format::Crc32;
+using binary_format::get_le;
+using binary_format::put_le;
 
 /// Writes arrays of T little-endian in chunks, with the section's CRC after them.
 class SdmWriter {

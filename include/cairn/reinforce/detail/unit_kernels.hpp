@@ -1,5 +1,5 @@
 // Inner loops of the Bernoulli networks: the logistic function over a layer in a form the compiler vectorises
-// (its own exp: Cody–Waite reduction and a degree-13 polynomial, within a few ulp of std::exp), and a dispatch
+// (through core/math/exp.hpp's branch-free exp, within a few ulp of std::exp), and a dispatch
 // that gives the short per-unit loops (fan-ins of 0…8) a compile-time trip count.
 #pragma once
 
@@ -9,36 +9,12 @@
 #include <cstdint>
 #include <type_traits>
 
+#include "cairn/core/math/exp.hpp"
+
 namespace cairn::detail {
 
 /// e^x for x in [−708, 0] (the result is then a normal number in (0, 1]); x is not checked. Branch-free.
-[[nodiscard]] inline double exp_nonpositive(double x) noexcept {
-  constexpr double log2e = 1.4426950408889634074;
-  constexpr double ln2_hi = 6.93147180369123816490e-01;  // ln 2 split so that k·ln2_hi is exact
-  constexpr double ln2_lo = 1.90821492927058770002e-10;
-  constexpr double shifter = 0x1.8p52;  // adding it rounds to an integer kept in the low mantissa bits
-  const double t = x * log2e + shifter;
-  const double k = t - shifter;
-  const double r = (x - k * ln2_hi) - k * ln2_lo;  // |r| <= ln 2 / 2
-  // e^r by its Taylor series to r^13 (truncation < 1e-17 relative on |r| <= 0.35), Horner form.
-  double p = 1.0 / 6227020800.0;
-  p = p * r + 1.0 / 479001600.0;
-  p = p * r + 1.0 / 39916800.0;
-  p = p * r + 1.0 / 3628800.0;
-  p = p * r + 1.0 / 362880.0;
-  p = p * r + 1.0 / 40320.0;
-  p = p * r + 1.0 / 5040.0;
-  p = p * r + 1.0 / 720.0;
-  p = p * r + 1.0 / 120.0;
-  p = p * r + 1.0 / 24.0;
-  p = p * r + 1.0 / 6.0;
-  p = p * r + 0.5;
-  p = p * r + 1.0;
-  p = p * r + 1.0;
-  // 2^k from the low bits of t: (k + 1023) in the exponent field, k in [−1022, 0].
-  const std::uint64_t bits = (std::bit_cast<std::uint64_t>(t) + 1023U) << 52;
-  return p * std::bit_cast<double>(bits);
-}
+[[nodiscard]] inline double exp_nonpositive(double x) noexcept { return exp_polynomial(x); }
 
 /// The logistic function 1 / (1 + e^−s) of a Bernoulli semilinear unit, for finite s: with q = e^−|s|,
 /// 1 / (1 + q) for s >= 0 and q / (1 + q) for s < 0, so nothing overflows; |s| is capped at 708 (p is then
