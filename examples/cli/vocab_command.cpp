@@ -348,8 +348,7 @@ struct GenerateCliOptions {
 };
 
 /// set,theta,d0,… (with `image`: set,image,theta,d0,…, the frame as the image).
-void write_feature_table(const std::string& path, const cairn::CeilingCameraSequence& s, const char* command,
-                         bool image = false) {
+void write_feature_table(const std::string& path, const cairn::CeilingCameraSequence& s, bool image = false) {
   auto out = cairn::cli::open_output(path);
   cairn::io::CsvWriter writer(out);
   std::vector<std::string> names{"set", "theta"};
@@ -370,10 +369,9 @@ void write_feature_table(const std::string& path, const cairn::CeilingCameraSequ
 }
 
 void run_generate(const GenerateCliOptions& o) {
-  constexpr const char* command = "cairn vocab generate";
   const auto world = cairn::make_ceiling_world({.descriptor_size = o.descriptor_size, .seed = o.world_seed});
   const auto s = cairn::make_ceiling_camera_sequence(world, {.waypoints = o.waypoints, .seed = o.seed});
-  write_feature_table(o.output, s, command, o.image_column);
+  write_feature_table(o.output, s, o.image_column);
   if (!o.truth.empty()) {
     auto out = cairn::cli::open_output(o.truth, "--truth");
     cairn::io::CsvWriter writer(out);
@@ -528,7 +526,7 @@ const cairn::cli::RegisterDemo demo{
       ctx.out << "\n";
       const std::string features = cairn::cli::output_path(ctx.output_dir, "vocab_features.csv");
       const std::string file = cairn::cli::output_path(ctx.output_dir, "vocab.bin");
-      write_feature_table(features, train, "cairn demo");
+      write_feature_table(features, train);
       cairn::save_vocabulary(file, vocabulary);
       ctx.out << "features: " << features << ", vocabulary: " << file << " (cairn vocab info --vocabulary " << file
               << "; cairn vocab build --features " << features << " --epsilon 0.15 --words 150 --output V.bin)\n";
