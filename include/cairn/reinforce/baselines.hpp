@@ -185,17 +185,7 @@ struct CaseBasedModel {
   /// The region of one raw feature row (nearest centre). Throws cairn::invalid_input for a row of the wrong width.
   template <class Derived>
   [[nodiscard]] std::size_t region_of(const Eigen::MatrixBase<Derived>& features) const {
-    const Eigen::RowVectorXd x = row(features, "cairn::CaseBasedModel::region_of");
-    std::size_t nearest = 0;
-    double distance = std::numeric_limits<double>::infinity();
-    for (Eigen::Index k = 0; k < centres.rows(); ++k) {
-      const double d = (centres.row(k) - x).squaredNorm();
-      if (d < distance) {
-        distance = d;
-        nearest = static_cast<std::size_t>(k);
-      }
-    }
-    return nearest;
+    return detail::nearest_centre_row(centres, row(features, "cairn::CaseBasedModel::region_of"));
   }
   /// The stored parameter indices of the row's region.
   template <class Derived>

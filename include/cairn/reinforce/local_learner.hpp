@@ -117,6 +117,19 @@ Eigen::MatrixXd as_feature_row(std::string_view function, const Eigen::MatrixBas
   return features.template cast<double>();
 }
 
+/// The row of `centres` nearest to `x` in squared Euclidean distance (the first of equals).
+inline std::size_t nearest_centre_row(const InputMatrix& centres, const Eigen::RowVectorXd& x) {
+  std::size_t best = 0;
+  double best_distance = std::numeric_limits<double>::infinity();
+  for (Eigen::Index k = 0; k < centres.rows(); ++k) {
+    const double d = (centres.row(k) - x).squaredNorm();
+    if (d < best_distance) {
+      best_distance = d;
+      best = static_cast<std::size_t>(k);
+    }
+  }
+  return best;
+}
 }  // namespace detail
 
 /// A trained set of networks, one per region of the input space, and the route to them.
@@ -163,16 +176,7 @@ struct LocalModel {
 
  private:
   [[nodiscard]] std::size_t nearest(const Eigen::RowVectorXd& x) const {
-    std::size_t best = 0;
-    double best_distance = std::numeric_limits<double>::infinity();
-    for (Eigen::Index k = 0; k < centres.rows(); ++k) {
-      const double d = (centres.row(k) - x).squaredNorm();
-      if (d < best_distance) {
-        best_distance = d;
-        best = static_cast<std::size_t>(k);
-      }
-    }
-    return best;
+    return detail::nearest_centre_row(centres, x);
   }
 };
 
