@@ -102,6 +102,10 @@ add_test(NAME architecture.include_rule_catches_violation
                  -P ${PROJECT_SOURCE_DIR}/cmake/check_includes.cmake)
 set_tests_properties(architecture.include_rule_catches_violation PROPERTIES
   PASS_REGULAR_EXPRESSION "cairn/roc/contingency.hpp \\(module roc\\) includes cairn/cluster/validity.hpp")
+# docs/reliability.md and the tests cannot drift: every row has its test and every row test its row.
+add_test(NAME docs.reliability_rows
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${PROJECT_SOURCE_DIR}/cmake/check_reliability.cmake)
+set_tests_properties(docs.reliability_rows PROPERTIES LABELS docs)
 add_subdirectory(consumers)
 
 # Compile-fail tests: each tests/compile_fail/*.cpp must fail to compile with exactly one error, the message on its

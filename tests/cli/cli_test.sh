@@ -34,6 +34,12 @@ expect() {
   fi
 }
 
+# reliability_row ID: the assertions that follow are the test of row ID of docs/reliability.md (the CTest
+# docs.reliability_rows checks that every row has its test).
+reliability_row() {
+  current_row=$1
+}
+
 # contains NAME FILE TEXT: FILE contains TEXT.
 contains() {
   if grep -q -- "$3" "$2"; then
@@ -72,6 +78,10 @@ for_each_csv_command() {
   done
 }
 for_each_csv_command tree cluster
+reliability_row cli.roc.missing_input
+expect 2 "roc: missing file" -- "$cairn" roc --input no_such_file.csv --score s --label l
+contains "roc: missing file is named" "$work/err.txt" "no_such_file.csv"
+contains "roc: missing file says so" "$work/err.txt" "no such file"
 
 # ---- component subcommands -------------------------------------------------------------------------
 # components.sh holds the density-tree, clustering, training and ROC commands; every other tests/cli/*.sh is one

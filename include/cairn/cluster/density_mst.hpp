@@ -69,6 +69,22 @@ struct DensityMstParameters {
   int passes = 2;             // the paper: "a second pass seemed very helpful but a third pass was extraneous"
   DensityKind density = DensityKind::inverse_sum;  // the tree's density: make_density_tree, training; checked
                                                    // against the policy of a DensityMstClusterer
+
+  /// The parameters this library has shipped with the rule of Mundhenk et al. 2004 (the grid-searched values
+  /// above), by name: results and tests pinned to that behaviour use paper(), whatever the defaults become. O(1).
+  static constexpr DensityMstParameters paper() {
+    DensityMstParameters p;
+    p.C1 = 1.5;
+    p.K1 = 1.0;
+    p.L1 = no_limit;
+    p.C2 = 4.0;
+    p.K2 = 0.5;
+    p.L2 = no_limit;
+    p.min_members = 10.0;
+    p.passes = 2;
+    p.density = DensityKind::inverse_sum;
+    return p;
+  }
 };
 
 /// Checks a parameter set against the ranges above and throws cairn::invalid_input naming `function`, the member
