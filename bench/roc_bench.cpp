@@ -1,4 +1,4 @@
-// ROC/AUC benchmarks (issue 4, item 7): AUC, full ROC curve, average precision, DeLong variance, the paired
+// ROC/AUC benchmarks: AUC, full ROC curve, average precision, DeLong variance, the paired
 // DeLong test and a 1000-replicate bootstrap for n = 10³ … 10⁷ float scores, against two references measured in
 // the same run: a std::sort-based AUC (sort (score, label) pairs, one walk) and a single pass over the data
 // (a sum of the scores) — the memory-speed floor. After the Google Benchmark output, a table gives each

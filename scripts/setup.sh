@@ -10,6 +10,8 @@ packages=(
   libbenchmark-dev                # benchmarks
   libcli11-dev nlohmann-json3-dev # the cairn command-line tool
   ccache                          # faster rebuilds (used when present)
+  python3 python3-jsonschema      # the tool's tests: its JSON summaries checked against docs/schemas/
+  librsvg2-bin                    # the tool's tests: every SVG plot rendered to PNG by rsvg-convert
   g++-aarch64-linux-gnu qemu-user # the NEON kernels, cross-compiled and run under emulation by a test
 )
 

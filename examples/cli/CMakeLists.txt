@@ -14,4 +14,6 @@ set_target_properties(cairn_cli PROPERTIES OUTPUT_NAME cairn RUNTIME_OUTPUT_DIRE
 target_link_libraries(cairn_cli PRIVATE cairn_cli_objects cairn_warnings cairn_native)
 if(CAIRN_INSTALL)
   install(TARGETS cairn_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  # The demo's bundled data, where an installed `cairn demo` looks for it (<prefix>/share/cairn/data).
+  install(DIRECTORY ${PROJECT_SOURCE_DIR}/examples/data/ DESTINATION ${CMAKE_INSTALL_DATADIR}/cairn/data)
 endif()

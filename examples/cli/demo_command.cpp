@@ -6,13 +6,26 @@
 #include <iostream>
 #include <memory>
 #include <string>
+#include <system_error>
 
 #include "registry.hpp"
 
 namespace {
 
+/// Where the bundled data is: beside an installed tool, `<prefix>/share/cairn/data` (the install puts it there);
+/// otherwise the source tree the tool was built from.
+std::string default_data_dir() {
+  std::error_code ec;
+  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    const std::filesystem::path installed = exe.parent_path().parent_path() / "share" / "cairn" / "data";
+    if (std::filesystem::is_directory(installed, ec)) return installed.string();
+  }
+  return CAIRN_SOURCE_DIR "/examples/data";
+}
+
 struct DemoOptions {
-  std::string data_dir = CAIRN_SOURCE_DIR "/examples/data";
+  std::string data_dir = default_data_dir();
   std::string output_dir = "cairn-demo";
 };
 
@@ -34,7 +47,9 @@ const cairn::cli::RegisterCommand registration{
     0, [](CLI::App& app) {
       auto options = std::make_shared<DemoOptions>();
       auto* demo = app.add_subcommand("demo", "Tour of the components on bundled data");
-      demo->add_option("--data-dir", options->data_dir, "Folder with the bundled data")->check(CLI::ExistingDirectory);
+      demo->add_option("--data-dir", options->data_dir, "Folder with the bundled data")
+          ->check(CLI::ExistingDirectory)
+          ->capture_default_str();
       demo->add_option("--output-dir", options->output_dir, "Folder for the files the tour writes (plots, CSV)");
       demo->callback([options] { run_demo(*options); });
     }};

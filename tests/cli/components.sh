@@ -100,8 +100,8 @@ expect 0 "roc compare" -- "$cairn" roc compare --input "$roc_data" --score discr
   --label obstacle
 contains "roc compare JSON" out.txt '"auc2"'
 printf 's,l\n0.1,0\n0.4,0\n0.35,1\n0.8,1\n' >tiny.csv
-expect 0 "roc known vector" -- "$cairn" roc --input tiny.csv --score s --label l
-contains "roc known vector AUC 0.75" out.txt '"auc": 0.75'
+expect 0 "roc on a hand-counted vector" -- "$cairn" roc --input tiny.csv --score s --label l
+contains "roc on a hand-counted vector: AUC 0.75" out.txt '"auc": 0.75'
 printf 's,l\n0.1,1\n0.4,1\n' >one_class.csv
 expect 2 "roc one class" -- "$cairn" roc --input one_class.csv --score s --label l
 expect 2 "roc unknown column" -- "$cairn" roc --input tiny.csv --score nope --label l

@@ -22,3 +22,12 @@ add_test(NAME consumer.add_subdirectory
           --build-options -DCAIRN_SOURCE_DIR=${PROJECT_SOURCE_DIR} -DCMAKE_BUILD_TYPE=Release
           --test-command add_subdirectory_consumer)
 set_tests_properties(consumer.add_subdirectory PROPERTIES LABELS consumer)
+
+# The installed tool finds the demo's data under <prefix>/share/cairn/data, not in the source tree.
+if(CAIRN_BUILD_EXAMPLES)
+  add_test(NAME consumer.installed_demo_data COMMAND ${prefix}/bin/cairn demo --help)
+  set_tests_properties(consumer.installed_demo_data PROPERTIES FIXTURES_REQUIRED cairn_installed LABELS consumer
+    PASS_REGULAR_EXPRESSION "${prefix}/share/cairn/data")
+  add_test(NAME consumer.installed_demo_files COMMAND ${CMAKE_COMMAND} -E cat ${prefix}/share/cairn/data/scene_1.csv)
+  set_tests_properties(consumer.installed_demo_files PROPERTIES FIXTURES_REQUIRED cairn_installed LABELS consumer)
+endif()

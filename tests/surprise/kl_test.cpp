@@ -69,7 +69,7 @@ double brute_force_kl(const Eigen::VectorXd& a, const Eigen::VectorXd& b, int n)
   return kl;
 }
 
-// The closed form written with β as Ranganathan & Dellaert's eq. 12 (DESIGN form): H_a(n) Σ β^a ln(β^a/β^b) −
+// The closed form written with β as Ranganathan & Dellaert's eq. 12 (in the EDCM parameters s, β): H_a(n) Σ β^a ln(β^a/β^b) −
 // Σ_{k<n} ln((s_a + k)/(s_b + k)), term by term.
 double closed_form_beta(const Eigen::VectorXd& a, const Eigen::VectorXd& b, int n) {
   const double sa = a.sum(), sb = b.sum();
