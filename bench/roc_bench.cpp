@@ -137,6 +137,28 @@ void BM_best_threshold(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * state.range(0));
 }
 
+// Everything `cairn roc` reports, from one ranking (roc_summary)...
+void BM_roc_summary(benchmark::State& state) {
+  const auto& d = data(static_cast<std::size_t>(state.range(0)));
+  for (auto _ : state) benchmark::DoNotOptimize(cairn::roc_summary(d.scores, d.labels).auc);
+  state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+
+// ... and the same figures from the seven separate calls it replaces (each ranks the data again).
+void BM_roc_separate_calls(benchmark::State& state) {
+  const auto& d = data(static_cast<std::size_t>(state.range(0)));
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(cairn::auc(d.scores, d.labels));
+    benchmark::DoNotOptimize(cairn::hanley_mcneil_ci(d.scores, d.labels).lower);
+    benchmark::DoNotOptimize(cairn::delong_variance(d.scores, d.labels));
+    benchmark::DoNotOptimize(cairn::delong_ci(d.scores, d.labels).lower);
+    benchmark::DoNotOptimize(cairn::average_precision(d.scores, d.labels));
+    benchmark::DoNotOptimize(cairn::best_threshold(d.scores, d.labels).threshold);
+    benchmark::DoNotOptimize(cairn::roc_curve(d.scores, d.labels).size());
+  }
+  state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+
 // 1000 stratified replicates; range(1) = threads.
 void BM_bootstrap_1000(benchmark::State& state) {
   const auto& d = data(static_cast<std::size_t>(state.range(0)));
@@ -162,6 +184,8 @@ BENCHMARK(BM_average_precision)->Apply(sizes);
 BENCHMARK(BM_delong_variance)->Apply(sizes);
 BENCHMARK(BM_delong_test)->Apply(sizes);
 BENCHMARK(BM_best_threshold)->Apply(sizes);
+BENCHMARK(BM_roc_summary)->Apply(sizes);
+BENCHMARK(BM_roc_separate_calls)->Apply(sizes);
 // 10⁷ × 1000 replicates (2·10¹⁰ random draws) takes minutes: up to 10⁶ only.
 BENCHMARK(BM_bootstrap_1000)
     ->ArgsProduct({{1000, 100000, 1000000}, {1, 2}})
@@ -196,9 +220,12 @@ void print_summary(const std::map<std::string, double>& fastest) {
       "single pass = share of the time that one sum over the scores takes):\n",
       repetitions);
   std::printf("%-28s %10s %12s %10s %12s\n", "benchmark", "n", "time [ms]", "ratio", "single pass");
-  const char* names[] = {"BM_std_sort_auc",    "BM_auc",         "BM_auc_double",
-                         "BM_auc_weighted",    "BM_roc_curve",   "BM_average_precision",
-                         "BM_delong_variance", "BM_delong_test", "BM_best_threshold"};
+  const char* names[] = {"BM_std_sort_auc",      "BM_auc",
+                         "BM_auc_double",        "BM_auc_weighted",
+                         "BM_roc_curve",         "BM_average_precision",
+                         "BM_delong_variance",   "BM_delong_test",
+                         "BM_best_threshold",    "BM_roc_summary",
+                         "BM_roc_separate_calls"};
   for (const long n : {1000L, 100000L, 1000000L, 10000000L}) {
     std::string suffix(1, '/');
     suffix += std::to_string(n);

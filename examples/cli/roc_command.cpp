@@ -210,16 +210,19 @@ void run_roc(const RocCliOptions& o) {
   const auto direction = direction_of(o.lower_is_positive);
 
   with_labels(labels, o.positive_given, o.positive, [&](const auto& l) {
-    const cairn::RocCurve curve = weights ? cairn::roc_curve(scores, l, *weights, {.direction = direction})
-                                          : cairn::roc_curve(scores, l, {.direction = direction});
-    const double auc = weights ? cairn::auc(scores, l, *weights, {.direction = direction})
-                               : cairn::auc(scores, l, {.direction = direction});
-    const cairn::ThresholdChoice best =
-        weights ? cairn::best_threshold(scores, l, *weights, {.delta = o.delta, .direction = direction})
-                : cairn::best_threshold(scores, l, {.delta = o.delta, .direction = direction});
-    std::size_t positives = 0;
-    for (const double label : labels) positives += label == (o.positive_given ? o.positive : 1.0) ? 1 : 0;
-    const std::size_t negatives = scores.size() - positives;
+    // One ranking for every figure (cairn::roc_summary); the curve only when it is written.
+    const cairn::RocSummaryOptions summary_options{
+        .direction = direction,
+        .level = 0.95,
+        .delta = o.delta,
+        .max_fall_out = o.max_fpr_given ? std::optional(o.max_fpr) : std::nullopt,
+        .curve = !o.output.empty() || !o.plot.empty()};
+    const cairn::RocSummary summary = weights ? cairn::roc_summary(scores, l, *weights, summary_options)
+                                              : cairn::roc_summary(scores, l, summary_options);
+    const double auc = summary.auc;
+    const cairn::ThresholdChoice& best = summary.best;
+    const std::size_t positives = summary.positives;
+    const std::size_t negatives = summary.negatives;
 
     json out;
     out["n"] = scores.size();
@@ -227,36 +230,27 @@ void run_roc(const RocCliOptions& o) {
     out["negatives"] = negatives;
     out["auc"] = auc;
     // Hanley–McNeil and DeLong are defined for counts: with --weight they describe the unweighted AUC.
-    const double unweighted_auc = weights ? cairn::auc(scores, l, {.direction = direction}) : auc;
     if (weights) {
-      out["positive_weight"] = curve.positives;
-      out["negative_weight"] = curve.negatives;
-      out["auc_unweighted"] = unweighted_auc;
+      out["positive_weight"] = summary.positive_weight;
+      out["negative_weight"] = summary.negative_weight;
+      out["auc_unweighted"] = summary.auc_unweighted;
     }
-    out["auc_se_hanley_mcneil"] =
-        cairn::hanley_mcneil_se(unweighted_auc, static_cast<double>(positives), static_cast<double>(negatives));
-    if (positives >= 1 && negatives >= 1) {
-      const auto hm = cairn::hanley_mcneil_ci(scores, l, {.level = 0.95, .direction = direction});
-      out["auc_ci_hanley_mcneil"] = ci_json(hm.lower, hm.upper, hm.level);
-    }
-    if (positives >= 2 && negatives >= 2) {
-      const auto ci = cairn::delong_ci(scores, l, {.level = 0.95, .direction = direction});
-      out["auc_var_delong"] = cairn::delong_variance(scores, l, {.direction = direction});
-      out["auc_ci_delong"] = ci_json(ci.lower, ci.upper, ci.level);
+    out["auc_se_hanley_mcneil"] = summary.hanley_mcneil.standard_error;
+    out["auc_ci_hanley_mcneil"] =
+        ci_json(summary.hanley_mcneil.lower, summary.hanley_mcneil.upper, summary.hanley_mcneil.level);
+    if (summary.delong) {
+      out["auc_var_delong"] = summary.delong->variance;
+      out["auc_ci_delong"] = ci_json(summary.delong_ci->lower, summary.delong_ci->upper, summary.delong_ci->level);
     } else {
       out["auc_var_delong"] = nullptr;  // DeLong needs at least 2 samples of each class
       out["auc_ci_delong"] = nullptr;
     }
-    if (o.max_fpr_given) {
-      const auto partial =
-          weights ? cairn::partial_auc(scores, l, *weights, {.max_fall_out = o.max_fpr, .direction = direction})
-                  : cairn::partial_auc(scores, l, {.max_fall_out = o.max_fpr, .direction = direction});
-      out["partial_auc"] = partial.standardized;
-      out["partial_auc_raw"] = partial.area;
+    if (summary.partial) {
+      out["partial_auc"] = summary.partial->standardized;
+      out["partial_auc_raw"] = summary.partial->area;
       out["max_fpr"] = o.max_fpr;
     }
-    out["average_precision"] = weights ? cairn::average_precision(scores, l, *weights, {.direction = direction})
-                                       : cairn::average_precision(scores, l, {.direction = direction});
+    out["average_precision"] = summary.average_precision;
     out["best_threshold"] = {{"threshold", json_number(best.threshold)}, {"delta", o.delta},
                              {"fp", best.confusion.false_positives},     {"fn", best.confusion.false_negatives},
                              {"recall", json_number(best.recall)},       {"fall_out", json_number(best.fall_out)}};
@@ -284,8 +278,8 @@ void run_roc(const RocCliOptions& o) {
     } else if (!o.reject.empty()) {
       cairn::throw_invalid_input(command, "--reject", "needs --zone");
     }
-    if (!o.output.empty()) write_curve_csv(o.output, curve);
-    if (!o.plot.empty()) write_plot(o.plot, {{&curve, "AUC = " + fixed(auc, 4)}}, &best, o.delta);
+    if (!o.output.empty()) write_curve_csv(o.output, *summary.curve);
+    if (!o.plot.empty()) write_plot(o.plot, {{&*summary.curve, "AUC = " + fixed(auc, 4)}}, &best, o.delta);
     cairn::cli::print_json(out);
   });
 }

@@ -7,6 +7,7 @@
 #include "cairn/roc/bootstrap.hpp"
 #include "cairn/roc/curve.hpp"
 #include "cairn/roc/input.hpp"
+#include "cairn/roc/summary.hpp"
 #include "cairn/roc/threshold.hpp"
 #include "cairn/roc/uncertainty.hpp"
 #include "cairn/roc/zones.hpp"
