@@ -44,6 +44,10 @@ class CsvParser {
     check_delimiter();
     if (end_ - p_ >= 3 && std::memcmp(p_, "\xEF\xBB\xBF", 3) == 0) p_ += 3;
     line_start_ = p_;
+    // A second mark (files joined together, or encoded twice) would otherwise start the first name with U+FEFF.
+    if (end_ - p_ >= 3 && std::memcmp(p_, "\xEF\xBB\xBF", 3) == 0) {
+      fail(1, 1, "a second UTF-8 byte-order mark; the file's encoding is broken (joined files?)");
+    }
     trim_trailing_blank_lines();
     CsvTable table;
     table.source = std::string(source_);

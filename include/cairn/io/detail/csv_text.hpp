@@ -35,9 +35,11 @@ inline std::string list_names(const std::vector<std::string>& names) {
 }
 
 /// True when a name must be quoted: it holds the delimiter, a quote or a line break, has surrounding
-/// spaces, is empty, or reads as a number (quoting keeps header detection working on the written file).
+/// spaces, is empty, starts with U+FEFF (which the reader would skip as a byte-order mark at the start of a file),
+/// or reads as a number (quoting keeps header detection working on the written file).
 inline bool needs_quotes(std::string_view name, char delimiter) noexcept {
-  if (name.empty() || name.front() == ' ' || name.front() == '\t' || name.back() == ' ' || name.back() == '\t') {
+  if (name.empty() || name.front() == ' ' || name.front() == '\t' || name.back() == ' ' || name.back() == '\t' ||
+      name.starts_with("\xEF\xBB\xBF")) {
     return true;
   }
   for (const char ch : name) {
