@@ -26,7 +26,7 @@ foreach(dir ${CAIRN_TEST_DIRS})
   get_filename_component(component ${dir} NAME)
   if(NOT IS_DIRECTORY ${dir} OR component STREQUAL "support" OR component STREQUAL "consumers"
      OR component STREQUAL "headers" OR component STREQUAL "fixtures" OR component STREQUAL "cli_support"
-     OR component STREQUAL "compile_fail")
+     OR component STREQUAL "compile_fail" OR component STREQUAL "fuzz")
     continue()
   endif()
   file(GLOB sources CONFIGURE_DEPENDS ${dir}/*.cpp)
@@ -92,6 +92,8 @@ else()
 endif()
 
 add_subdirectory(headers)
+# Fuzz targets: libFuzzer binaries with -DCAIRN_FUZZ=ON (Clang), else corpus replays registered as fuzz.<target>.
+add_subdirectory(fuzz)
 
 # The module rule of docs/architecture.md: every #include "cairn/..." in include/cairn is one its table allows.
 add_test(NAME architecture.include_rule

@@ -91,7 +91,8 @@ inline DensityMstParameters read_density_mst_parameters(const std::string& path,
   nlohmann::json json;
   try {
     in >> json;
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {
+    // parse_error, and out_of_range for a number no double holds (1e400)
     throw_invalid_input(path, "JSON", std::string(e.what()), "is not valid JSON");
   }
   return density_mst_parameters_from_json(json, path, base);
