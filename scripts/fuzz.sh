@@ -8,7 +8,8 @@
 # Usage: scripts/fuzz.sh TARGET SECONDS [extra libFuzzer flags...]
 #        TARGET is one of: csv_reader csv_number density_mst_json cli sdm_file arithmetic_sdm_file vocabulary_file
 #        density_tree roc density_mst
-# Environment: FUZZ_JOBS (default 1) runs that many fuzzing processes at once (-fork); NICE (default 15).
+# Environment: FUZZ_JOBS (default 1) runs that many fuzzing processes at once (-fork); NICE (default 15);
+# FUZZ_NO_BUILD=1 runs the binary already built; BUILD_JOBS (default 2) for the build.
 set -euo pipefail
 
 if [[ $# -lt 2 ]]; then
@@ -34,7 +35,9 @@ export CMAKE_CXX_COMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER:-ccache}
 if [[ ! -f $build/CMakeCache.txt ]]; then
   cmake --preset fuzz -S "$root" -B "$build" >/dev/null
 fi
-cmake --build "$build" --target "cairn_fuzz_$target" -j"${BUILD_JOBS:-2}"
+if [[ -z ${FUZZ_NO_BUILD:-} ]]; then
+  cmake --build "$build" --target "cairn_fuzz_$target" -j"${BUILD_JOBS:-2}"
+fi
 binary=$build/tests/fuzz/cairn_fuzz_$target
 
 log=$build/findings/$target.log
@@ -46,7 +49,7 @@ set +e
 # The targets work in folders of their own; absolute paths keep libFuzzer's files where they belong.
 (cd "$scratch" && nice -n "${NICE:-15}" "$binary" -max_total_time="$seconds" -print_final_stats=1 \
   -artifact_prefix="$findings/" -timeout=10 -rss_limit_mb=2048 "${fork[@]}" "$@" "$scratch" "$corpus" \
-  </dev/null) 2>&1 | tee "$log" | grep -E '^#[0-9]+ +(INITED|DONE|pulse)|ERROR|SUMMARY|crash|Test unit written|fuzz property'
+  </dev/null) 2>&1 | tee "$log" | grep -E '^#[0-9]+[[:space:]]+(INITED|DONE)|ERROR|SUMMARY|Test unit written|fuzz property'
 status=${PIPESTATUS[0]}
 set -e
 execs=$(grep -Eo 'stat::number_of_executed_units: *[0-9]+' "$log" | grep -Eo '[0-9]+$' | tail -1)

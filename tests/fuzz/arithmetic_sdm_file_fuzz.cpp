@@ -53,7 +53,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const auto& p = memory->parameters();
   if (p.locations * (p.address_values + p.data_values) <= (std::size_t{1} << 20)) {
     const std::vector<int> address(p.address_values, 128);
-    if (!cairn_fuzz::documented([&] { (void)memory->read(address); }))
+    if (!cairn_fuzz::documented([&] { (void)memory->read(address, cairn::Threads{1}); }))
       cairn_fuzz::fail("a loaded memory cannot be read");
   }
   const std::string first = saved(*memory, metadata);

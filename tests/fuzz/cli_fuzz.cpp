@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -29,16 +30,23 @@ namespace {
 
 constexpr std::size_t max_tokens = 24, max_token = 64, max_files = 4, max_file = 4096;
 
+/// The scratch folder (made and entered on first use, removed at exit); never destroyed, so the exit handler can
+/// still use it.
 const fs::path& scratch() {
-  static const fs::path dir = [] {
-    fs::path d = fs::temp_directory_path() / ("cairn_fuzz_cli_" + std::to_string(::getpid()));
-    fs::create_directories(d);
-    fs::current_path(d);
+  static const fs::path* const dir = [] {
+    auto* d = new fs::path(fs::temp_directory_path() / ("cairn_fuzz_cli_" + std::to_string(::getpid())));
+    fs::create_directories(*d);
+    fs::current_path(*d);
+    std::atexit([] {
+      std::error_code ec;
+      fs::current_path(fs::temp_directory_path(), ec);
+      fs::remove_all(scratch(), ec);
+    });
     // Nothing reads the terminal: `--input -` sees an empty standard input.
     if (std::freopen("/dev/null", "r", stdin) == nullptr) cairn_fuzz::fail("cannot reopen stdin");
     return d;
   }();
-  return dir;
+  return *dir;
 }
 
 bool big_number(std::string_view token) {

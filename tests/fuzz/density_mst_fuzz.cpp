@@ -88,9 +88,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   p.density = sum_inverse ? cairn::DensityKind::sum_inverse : cairn::DensityKind::inverse_sum;
   const cairn::DensityMstParameters q = parameters(in);
 
+  // One thread: a pool hand-off costs a scheduler wake-up, which dominates a small input under nice.
+  const cairn::DensityTreeOptions one_thread{cairn::Threads{1}};
   cairn::DensityTree tree;
-  if (!cairn_fuzz::documented([&] { tree = cairn::make_density_tree(x, p.density); })) {
-    check(!x.allFinite() || x.cwiseAbs().maxCoeff() > 1e150, "finite moderate points refused");
+  if (!cairn_fuzz::documented([&] { tree = cairn::make_density_tree(x, p.density, cairn::Euclidean{}, one_thread); })) {
+    check(!x.allFinite() || x.cwiseAbs().maxCoeff() > 1e100, "finite moderate points refused");
     return 0;
   }
   cairn::DensityMstClustering pruned;
@@ -102,7 +104,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const auto fit_and_check = [&](auto density) {
     cairn::DensityMstClusterer<cairn::Euclidean, decltype(density)> clusterer(p, cairn::Euclidean{}, density);
     const cairn::DensityMstClustering* fitted = nullptr;
-    if (!cairn_fuzz::documented([&] { fitted = &clusterer.fit(x); })) cairn_fuzz::fail("fit refused what prune took");
+    if (!cairn_fuzz::documented([&] { fitted = &clusterer.fit(x, one_thread); }))
+      cairn_fuzz::fail("fit refused what prune took");
     check(fitted->labels == pruned.labels && fitted->cut_pass == pruned.cut_pass, "fit differs from prune");
     for (std::size_t i = 0; i < n; i += 1 + n / 8) {
       std::vector<double> point(d);

@@ -1,5 +1,5 @@
 // Structured fuzz target: make_density_tree / DensityTree on random shapes, values (NaN, ±Inf, huge, subnormal,
-// duplicates) and parameters (density kind, thread count, float or double, fast or generic path), against a naive
+// duplicates) and parameters (density kind, thread count 0-3, float or double, fast or generic path), against a naive
 // O(n²) oracle of the nearest-denser-neighbour tree written here (the documented summation order: 16 lanes
 // j mod 16, folded by halves, in blocks of 128; the order by density then index; the parent the nearest denser
 // point, ties to the lower index). Property: cairn::invalid_input exactly when a coordinate is not finite, else a
@@ -11,6 +11,7 @@
 #include <Eigen/Core>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -169,7 +170,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const bool integer = (mode & 1u) != 0;
   const bool single = integer && (mode & 2u) != 0;  // float coordinates (integers stay exact in float)
   const auto kind = (mode & 4u) != 0 ? cairn::DensityKind::sum_inverse : cairn::DensityKind::inverse_sum;
-  const int threads = static_cast<int>(in.in_range(0, 3));
+  // Mostly one thread: a pool hand-off costs a scheduler wake-up, which dominates a small input under nice.
+  const int threads = std::array<int, 8>{1, 1, 1, 1, 1, 0, 2, 3}[in.in_range(0, 7)];
   const std::size_t n = in.in_range(1, 150);
   const std::size_t d = in.in_range(1, 5);
   Eigen::MatrixXd x(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(d));

@@ -22,8 +22,9 @@ int main(int argc, char** argv) {
   std::size_t replayed = 0;
   for (int a = 1; a < argc; ++a) {
     std::vector<fs::path> files;
-    const fs::path arg = argv[a];
     std::error_code ec;
+    // Absolute: a target may change the working directory (the cli target works in a scratch folder).
+    const fs::path arg = fs::absolute(argv[a], ec);
     if (fs::is_directory(arg, ec)) {
       for (const auto& entry : fs::directory_iterator(arg)) {
         if (entry.is_regular_file()) files.push_back(entry.path());

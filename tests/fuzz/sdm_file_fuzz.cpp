@@ -43,7 +43,8 @@ void exercise(const Memory& memory) {
   const auto& p = memory.parameters();
   if (p.locations * (p.address_bits + p.data_bits) > (std::size_t{1} << 22)) return;  // keep each run fast
   const cairn::BitVector zero(p.address_bits);
-  if (!cairn_fuzz::documented([&] { (void)memory.read(zero); })) cairn_fuzz::fail("a loaded memory cannot be read");
+  if (!cairn_fuzz::documented([&] { (void)memory.read(zero, cairn::Threads{1}); }))
+    cairn_fuzz::fail("a loaded memory cannot be read");
 }
 
 std::string saved(const auto& memory, const std::string& metadata) {

@@ -1,7 +1,7 @@
 // Fuzz target: the vocabulary file (cairn/vocab/persistence.hpp): read_vocabulary_info and load_vocabulary<float>
 // and <double>. The first input byte is a mode: bit 0 set rewrites every CRC-32 (header, parameters and sections)
 // so that mutations reach the checks behind the checksums. Property: cairn::invalid_input, or a vocabulary that
-// saves to a file that loads back to the same bytes.
+// saves to a file that loads back and saves to the same bytes.
 #include <cairn/vocab/persistence.hpp>
 
 #include <cstdint>
@@ -30,12 +30,23 @@ void load(const std::string& file) {
   std::istringstream in(file);
   cairn::Vocabulary<T> vocabulary;
   if (!cairn_fuzz::documented([&] { vocabulary = cairn::load_vocabulary<T>(in); })) return;
-  std::ostringstream out;
-  if (!cairn_fuzz::documented([&] { cairn::save_vocabulary(out, vocabulary); })) {
-    cairn_fuzz::fail("a loaded vocabulary cannot be saved");
+  const auto save = [](const cairn::Vocabulary<T>& v) {
+    std::ostringstream out;
+    if (!cairn_fuzz::documented([&] { cairn::save_vocabulary(out, v); })) {
+      cairn_fuzz::fail("a loaded vocabulary cannot be saved");
+    }
+    return out.str();
+  };
+  const std::string first = save(vocabulary);
+  // What the loader ignores (reserved bytes) may differ from the input, so the check is save(load(saved)) == saved.
+  std::istringstream again(first);
+  cairn::Vocabulary<T> reloaded;
+  try {
+    reloaded = cairn::load_vocabulary<T>(again);
+  } catch (const std::exception& e) {
+    cairn_fuzz::fail("a saved vocabulary does not load", e.what());
   }
-  // The format is canonical (one byte sequence per vocabulary) and load checks that nothing follows the end.
-  cairn_fuzz::check(out.str() == file, "save(load(x)) != x");
+  cairn_fuzz::check(save(reloaded) == first, "save(load(save(x))) != save(x)");
 }
 
 }  // namespace

@@ -25,7 +25,8 @@ cairn::io::csv_error csv_failure(const std::string& text, const CsvOptions& opti
 
 }  // namespace
 
-TEST_CASE("csv fuzz: a second byte-order mark is an error at line 1 column 1", "[io][csv][fuzz]") {
+TEST_CASE("lib.io.parse_csv.double_bom: a second byte-order mark is an error at line 1 column 1",
+          "[reliability][io][csv][fuzz]") {
   const std::string text =
       "\xEF\xBB\xBF\xEF\xBB\xBF"
       "2\n3\n";
