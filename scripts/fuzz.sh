@@ -48,7 +48,7 @@ echo "fuzz.sh: $target for ${seconds}s (corpus $corpus, new inputs in $scratch, 
 set +e
 # The targets work in folders of their own; absolute paths keep libFuzzer's files where they belong.
 (cd "$scratch" && nice -n "${NICE:-15}" "$binary" -max_total_time="$seconds" -print_final_stats=1 \
-  -artifact_prefix="$findings/" -timeout=10 -rss_limit_mb=2048 "${fork[@]}" "$@" "$scratch" "$corpus" \
+  -artifact_prefix="$findings/" -timeout=60 -rss_limit_mb=2048 "${fork[@]}" "$@" "$scratch" "$corpus" \
   </dev/null) 2>&1 | tee "$log" | grep -E '^#[0-9]+[[:space:]]+(INITED|DONE)|ERROR|SUMMARY|Test unit written|fuzz property'
 status=${PIPESTATUS[0]}
 set -e

@@ -89,7 +89,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       file << line << (end < text.size() ? "\n" : "");
       continue;
     }
-    if (files > 0) continue;
+    if (files > 0 || (line.empty() && end == text.size())) continue;  // (no token after a final line break)
     std::string token(line);
     if (token.starts_with("@")) token = token.substr(1);
     if (token.find('/') != std::string::npos || token.find('\0') != std::string::npos) continue;
@@ -117,6 +117,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   std::cerr.rdbuf(old_err);
   std::cout.clear();
   std::cerr.clear();
+  if (std::getenv("CAIRN_FUZZ_VERBOSE") != nullptr) {
+    std::string line;
+    for (const auto& t : tokens) line += t + " ";
+    std::fprintf(stderr, "%s-> exit %d: %s\n", line.c_str(), code, err.str().c_str());
+  }
   cairn_fuzz::check(code == 0 || code == 1 || code == 2, "exit code not 0, 1 or 2");
   const std::string message = err.str();
   cairn_fuzz::check(message.find("internal error") == std::string::npos, "the tool reported an internal error",

@@ -33,6 +33,12 @@ inline void check(bool ok, std::string_view what, std::string_view detail = {}) 
   if (!ok) fail(what, detail);
 }
 
+/// The message of the last documented exception documented() caught (to say why an input was refused).
+inline std::string& last_refusal() {
+  static std::string message;
+  return message;
+}
+
 /// Runs f(); returns true when it returned, false when it threw the documented exception type `Documented`
 /// (cairn::invalid_input unless told otherwise). Any other exception breaks the property.
 template <class Documented = cairn::invalid_input, class F>
@@ -40,7 +46,8 @@ bool documented(F&& f) {
   try {
     f();
     return true;
-  } catch (const Documented&) {
+  } catch (const Documented& e) {
+    last_refusal() = e.what();
     return false;
   } catch (const std::exception& e) {
     fail(std::string("undocumented exception ") + typeid(e).name(), e.what());

@@ -33,7 +33,7 @@ void load(const std::string& file) {
   const auto save = [](const cairn::Vocabulary<T>& v) {
     std::ostringstream out;
     if (!cairn_fuzz::documented([&] { cairn::save_vocabulary(out, v); })) {
-      cairn_fuzz::fail("a loaded vocabulary cannot be saved");
+      cairn_fuzz::fail("a loaded vocabulary cannot be saved", cairn_fuzz::last_refusal());
     }
     return out.str();
   };

@@ -207,6 +207,7 @@ inline VocabularyFileInfo read_vocabulary_header(VocabularyReader& reader) {
   for (const double v : {info.penalty.a, info.penalty.b, info.penalty.c}) {
     if (!std::isfinite(v)) throw_invalid(fn, "file penalty parameter", v, "must be finite");
   }
+  check_penalty(fn, info.penalty);  // what save_vocabulary requires: f >= 0 (else load then save would fail)
   return info;
 }
 
