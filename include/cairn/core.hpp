@@ -3,6 +3,7 @@
 #pragma once
 
 #include "cairn/core/error.hpp"
+#include "cairn/core/limits.hpp"
 #include "cairn/core/math/normal.hpp"
 #include "cairn/core/math/quantile.hpp"
 #include "cairn/core/math/special.hpp"
