@@ -2,6 +2,7 @@
 // up to a maximum fall-out with the McClish (1989) standardisation, and average precision as a step sum.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -38,10 +39,15 @@ double auc_from_ranked(const RankedSamples<S, P>& ranked, ScoreDirection directi
     return static_cast<double>(twice_mann_whitney_u(ranked, direction)) /
            (2.0 * static_cast<double>(ranked.positives()) * static_cast<double>(ranked.negatives()));
   } else {
+    // Each class's weights scaled by a power of two (its largest into [0.5, 1)): the ratio is unchanged, and
+    // weights of 1e300 or 1e-320 give no inf or 0 products (the AUC would be inf/inf or 0/0 = NaN).
+    const ClassWeightScales scales = class_weight_scales(ranked);
     double above = 0.0;
     double negatives = 0.0;
     double u = 0.0;
-    for_each_group(ranked, direction, [&](auto, double p, double q) {
+    for_each_group(ranked, direction, [&](auto, double group_p, double group_q) {
+      const double p = scales.positive(group_p);
+      const double q = scales.negative(group_q);
       u += q * (above + 0.5 * p);
       above += p;
       negatives += q;
@@ -101,17 +107,24 @@ PartialAuc partial_auc_from_ranked(const RankedSamples<S, P>& ranked, ScoreDirec
 /// Σ_k (R_k − R_{k−1}) P_k over the distinct scores (scikit-learn's average_precision_score).
 template <class S, class P>
 double average_precision_from_ranked(const RankedSamples<S, P>& ranked, ScoreDirection direction) {
-  const ClassTotals totals = class_totals(ranked, direction);
+  // Weights scaled by one power of two (the largest into [0.5, 1)): precision mixes the classes, so one scale for
+  // both; the scaled sums neither overflow nor lose subnormal weights' bits in the products.
+  PowerOfTwoScale scale;
+  if constexpr (RankedSamples<S, P>::weighted) {
+    double largest = 0.0;
+    for (std::size_t i = 0; i < ranked.payload.size(); ++i) largest = std::max(largest, ranked.payload[i]);
+    scale = scale_to_unit(largest);
+  }
   double tp = 0.0;
   double fp = 0.0;
   double sum = 0.0;
   for_each_group(ranked, direction, [&](auto, auto cp, auto cn) {
-    const auto p = static_cast<double>(cp);
+    const double p = scale(static_cast<double>(cp));
     tp += p;
-    fp += static_cast<double>(cn);
+    fp += scale(static_cast<double>(cn));
     if (p > 0.0) sum += p * (tp / (tp + fp));
   });
-  return sum / totals.positives;
+  return sum / tp;
 }
 
 }  // namespace detail

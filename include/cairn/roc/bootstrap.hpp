@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "cairn/core/error.hpp"
+#include "cairn/core/limits.hpp"
 #include "cairn/core/parallel.hpp"
 #include "cairn/core/random.hpp"
 #include "cairn/core/values.hpp"
@@ -57,13 +58,21 @@ ConfidenceInterval bootstrap_from_ranked(const RankedSamples<S, P>& ranked, cons
     pos_weight.reserve(m);
     neg_weight.reserve(n);
   }
+  // Weights scaled per class (as auc does): a replicate's products neither overflow nor underflow.
+  const ClassWeightScales scales = class_weight_scales(ranked);
   const auto* e = ranked.elements.data();
   for_each_group_range(ranked, options.direction, [&](std::size_t, std::size_t first, std::size_t last) {
     std::uint32_t cp = 0;
     for (std::size_t i = first; i < last; ++i) {
       const bool positive = (e[i] & 1) != 0;
       cp += positive ? 1 : 0;
-      if constexpr (weighted) (positive ? pos_weight : neg_weight).push_back(ranked.payload[i]);
+      if constexpr (weighted) {
+        if (positive) {
+          pos_weight.push_back(scales.positive(ranked.payload[i]));
+        } else {
+          neg_weight.push_back(scales.negative(ranked.payload[i]));
+        }
+      }
     }
     group_pos.push_back(cp);
     group_neg.push_back(static_cast<std::uint32_t>(last - first) - cp);
@@ -141,6 +150,8 @@ ConfidenceInterval bootstrap_from_ranked(const RankedSamples<S, P>& ranked, cons
 
 inline void check_bootstrap_options(std::string_view function, const BootstrapOptions& options) {
   if (options.replicates < 2) throw_invalid(function, "options.replicates", options.replicates, "must be >= 2");
+  // The replicates' AUCs and their sorted copy: 16 bytes a replicate (SIZE_MAX replicates overflow: an error).
+  require_memory_of(function, "bootstrap replicates", {options.replicates, 2 * sizeof(double)});
   check_level(function, options.level);
   if (options.threads.count < 0) {
     throw_invalid(function, "options.threads.count", options.threads.count, "must be >= 0");

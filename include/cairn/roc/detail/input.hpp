@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstddef>
+#include <limits>
 #include <span>
 #include <string>
 #include <string_view>
@@ -81,15 +82,27 @@ template <class S>
   throw_invalid(function, argument, "non-finite score");  // not reached
 }
 
-/// Throws for the first weight that is not finite and ≥ 0.
+/// The largest total weight the ROC functions accept: half the largest double, so that sums of the weights in
+/// any order (the curves' counts, the class totals) stay finite.
+inline constexpr double max_weight_total = std::numeric_limits<double>::max() / 2;
+
+/// Throws for the first weight that is not finite and ≥ 0, and when the weights sum to more than
+/// max_weight_total (the curves and confusion counts are sums of weights; such a sum would be inf).
 template <class W>
 void check_weights(std::string_view function, std::span<const W> weights) {
+  double total = 0.0;
   for (std::size_t i = 0; i < weights.size(); ++i) {
     const double w = static_cast<double>(weights[i]);
     if (!std::isfinite(w) || w < 0.0) {
       throw_invalid(function, "weights[" + std::to_string(i) + "]", weights[i],
                     std::isfinite(w) ? "must be >= 0" : "must be finite");
     }
+    total += w;
+  }
+  if (!(total <= max_weight_total)) {
+    throw_invalid(function, "sum(weights)", total,
+                  "must be at most half the largest double (8.9884656743115795e+307): divide the weights by a "
+                  "common factor");
   }
 }
 

@@ -327,6 +327,45 @@ ClassTotals class_totals(const RankedSamples<S, P>& ranked, ScoreDirection direc
   return totals;
 }
 
+/// An exact scaling by a power of two 2^k, |k| up to 1073, applied as two multiplications so that neither
+/// factor overflows (the product is rounded at most once, and only when it is subnormal).
+struct PowerOfTwoScale {
+  double first = 1.0;
+  double second = 1.0;
+  [[nodiscard]] double operator()(double x) const noexcept { return x * first * second; }
+};
+
+/// The power of two that brings `largest` into [0.5, 1); identity for 0. Scaling weights by it keeps every sum of
+/// up to n of them below n and away from underflow, and every ratio of two of them unchanged.
+inline PowerOfTwoScale scale_to_unit(double largest) noexcept {
+  if (!(largest > 0.0) || !std::isfinite(largest)) return {};
+  const int k = -(std::ilogb(largest) + 1);
+  const int half = k / 2;
+  return {std::ldexp(1.0, half), std::ldexp(1.0, k - half)};
+}
+
+/// The scales of the positive and the negative weights (each class's largest into [0.5, 1)): the AUC is a ratio
+/// Σ w⁺ w⁻ ψ / (Σ w⁺ Σ w⁻) unchanged by scaling either class, and scaled weights neither overflow (1e300 × 1e300)
+/// nor underflow (1e-320 × 1e-320) in its products.
+struct ClassWeightScales {
+  PowerOfTwoScale positive;
+  PowerOfTwoScale negative;
+};
+
+template <class S, class P>
+ClassWeightScales class_weight_scales(const RankedSamples<S, P>& ranked) noexcept {
+  double largest_positive = 0.0;
+  double largest_negative = 0.0;
+  if constexpr (RankedSamples<S, P>::weighted) {
+    const auto* e = ranked.elements.data();
+    for (std::size_t i = 0; i < ranked.elements.size(); ++i) {
+      double& largest = (e[i] & 1) != 0 ? largest_positive : largest_negative;
+      largest = std::max(largest, ranked.payload[i]);
+    }
+  }
+  return {scale_to_unit(largest_positive), scale_to_unit(largest_negative)};
+}
+
 /// The β after the last group: ∓∞ (everything positive).
 constexpr double end_threshold(ScoreDirection direction) noexcept {
   return direction == ScoreDirection::higher_is_positive ? -std::numeric_limits<double>::infinity()
