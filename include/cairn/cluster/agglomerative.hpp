@@ -14,6 +14,8 @@
 #include <string_view>
 #include <vector>
 
+#include "cairn/core/detail/magnitude.hpp"
+#include "cairn/core/limits.hpp"
 #include "cairn/cluster/detail/linkage.hpp"
 #include "cairn/cluster/detail/precomputed_distances.hpp"
 #include "cairn/core/detail/condensed_matrix.hpp"
@@ -105,6 +107,20 @@ inline void check_agglomerative_options(std::string_view function, const Agglome
   if (l < 0 || l > 3) throw_invalid(function, "options.linkage", l, "must be single, complete, average or ward");
 }
 
+/// Checks the linkage's matrix against the memory limit before it is allocated: n × n doubles up to
+/// options.full_matrix_points points, n(n − 1)/2 above; none for single linkage (O(n)). Sizes that overflow
+/// std::size_t are an error too (cairn/core/limits.hpp).
+inline void require_linkage_memory(std::string_view function, std::size_t n, const AgglomerativeOptions& options) {
+  if (options.linkage == Linkage::single || n < 2) return;
+  if (n <= options.full_matrix_points) {
+    require_memory_of(function, "distance matrix", {n, n, sizeof(double)});
+  } else if (n % 2 == 0) {
+    require_memory_of(function, "condensed distance matrix", {n / 2, n - 1, sizeof(double)});
+  } else {
+    require_memory_of(function, "condensed distance matrix", {n, (n - 1) / 2, sizeof(double)});
+  }
+}
+
 inline LinkageUpdate linkage_update(Linkage linkage) noexcept {
   return linkage == Linkage::complete  ? LinkageUpdate::complete
          : linkage == Linkage::average ? LinkageUpdate::average
@@ -157,9 +173,11 @@ Dendrogram agglomerative(const S& points, AgglomerativeOptions options = {}, Met
     detail::check_agglomerative_options(function, options);
     const auto& view = cairn::points(points);
     detail::validate_points(function, "points", view);
+    if constexpr (detail::squares_coordinates<Metric>) detail::require_squarable_coordinates(function, "points", view);
     const int threads = resolve_threads(options.threads.count);
     const std::size_t n = view.size();
     if (n < 2) return detail::dendrogram_from({}, n);
+    detail::require_linkage_memory(function, n, options);
     const auto distance = [&](std::size_t i, std::size_t j) {
       const double v = static_cast<double>(metric(view.point(i), view.point(j)));
       detail::check_distance<Metric>(function, i, j, v);
@@ -220,6 +238,7 @@ Dendrogram agglomerative_precomputed(const Eigen::MatrixBase<Derived>& distances
   detail::check_square_distances(function, m);
   const auto n = static_cast<std::size_t>(m.rows());
   if (n < 2) return detail::dendrogram_from({}, n);
+  detail::require_linkage_memory(function, n, options);
   if (options.linkage == Linkage::single) {
     return detail::dendrogram_from(detail::prim_generic(n,
                                                         [&](std::size_t i, std::size_t j) {
@@ -256,6 +275,7 @@ inline Dendrogram agglomerative_condensed(std::span<const double> condensed, Agg
   constexpr std::string_view function = "cairn::agglomerative_condensed";
   detail::check_agglomerative_options(function, options);
   const std::size_t n = detail::check_condensed_distances(function, condensed);
+  detail::require_linkage_memory(function, n, options);
   if (options.linkage == Linkage::single) {
     return detail::dendrogram_from(detail::prim_generic(n,
                                                         [&](std::size_t i, std::size_t j) {

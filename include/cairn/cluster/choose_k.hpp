@@ -10,6 +10,7 @@
 #include <string_view>
 #include <vector>
 
+#include "cairn/core/detail/magnitude.hpp"
 #include "cairn/cluster/kmeans.hpp"
 #include "cairn/core/error.hpp"
 #include "cairn/core/point_set.hpp"
@@ -56,6 +57,7 @@ ChooseKResult choose_k(const S& points, const ChooseKOptions& options = {}) {
   constexpr std::string_view function = "cairn::choose_k";
   const auto& view = cairn::points(points);
   detail::validate_points(function, "points", view);
+  detail::require_squarable_coordinates(function, "points", view);
   const std::size_t n = view.size();
   if (options.k_min < 2) detail::throw_invalid(function, "options.k_min", options.k_min, "must be at least 2");
   if (options.k_max < options.k_min) {

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "cairn/core/detail/magnitude.hpp"
 #include "cairn/cluster/detail/dbscan_grid.hpp"
 #include "cairn/cluster/detail/dbscan_labels.hpp"
 #include "cairn/cluster/detail/precomputed_distances.hpp"
@@ -129,6 +130,7 @@ NeighbourRuns epsilon_pairs(const S& points, const Metric& metric, double epsilo
                             std::string_view function) {
   const auto& view = cairn::points(points);
   validate_points(function, "points", view);
+  if constexpr (squares_coordinates<Metric>) require_squarable_coordinates(function, "points", view);
   check_index_range(function, view.size());
   if constexpr (DbscanFastPath<S, Metric>) {
     using T = point_set_scalar_t<S>;

@@ -15,6 +15,7 @@
 #include <utility>
 #include <vector>
 
+#include "cairn/core/detail/magnitude.hpp"
 #include "cairn/cluster/density.hpp"
 #include "cairn/cluster/density_mst.hpp"
 #include "cairn/cluster/density_tree.hpp"
@@ -167,6 +168,9 @@ class DensityMstClusterer {
     if constexpr (check_fit_arguments<S>()) {
       const auto& view = cairn::points(points);
       detail::validate_points("cairn::DensityMstClusterer::fit", "points", view);
+      if constexpr (detail::squares_coordinates<Metric>) {
+        detail::require_squarable_coordinates("cairn::DensityMstClusterer::fit", "points", view);
+      }
       if constexpr (std::is_void_v<Item>) {
         detail::CoordinateTable table;
         table.size = view.size();

@@ -14,6 +14,8 @@
 #include <string>
 #include <vector>
 
+#include "cairn/core/detail/magnitude.hpp"
+#include "cairn/core/limits.hpp"
 #include "cairn/cluster/density.hpp"
 #include "cairn/cluster/detail/density_pass.hpp"
 #include "cairn/cluster/detail/density_tree_passes.hpp"
@@ -183,9 +185,14 @@ DensityTree::DensityTree(const S& points, Metric metric, Density policy, Density
   if constexpr (detail::check_point_set<S, Metric>()) {
     const auto& view = cairn::points(points);
     detail::validate_points("cairn::DensityTree", "points", view);
+    if constexpr (detail::squares_coordinates<Metric>) {
+      detail::require_squarable_coordinates("cairn::DensityTree", "points", view);
+    }
     if (options.threads.count < 0) {
       detail::throw_invalid("cairn::DensityTree", "options.threads.count", options.threads.count, "must be >= 0");
     }
+    // The tree's six n-vectors (density, order, rank, parent, edge length, subtree size).
+    detail::require_memory_of("cairn::DensityTree", "density tree", {view.size(), 6 * sizeof(double)});
     const int threads = resolve_threads(options.threads.count);
     if constexpr (DensityTreeFastPath<S, Metric>) {
       detail::build_density_tree_fast<point_set_scalar_t<S>, std::same_as<Metric, SquaredEuclidean>>(*this, view,

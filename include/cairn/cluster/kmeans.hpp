@@ -14,6 +14,7 @@
 
 #include <Eigen/Core>
 
+#include "cairn/core/detail/magnitude.hpp"
 #include "cairn/cluster/detail/kmeans_engine.hpp"
 #include "cairn/cluster/detail/kmeans_space.hpp"
 #include "cairn/core/detail/kernel_isa.hpp"
@@ -180,6 +181,7 @@ KMeansResult kmeans(const S& points, std::size_t k, const KMeansOptions& options
   if constexpr (detail::check_point_set<S, Metric>()) {
     const auto& view = cairn::points(points);
     detail::validate_points(function, "points", view);
+    if constexpr (detail::squares_coordinates<Metric>) detail::require_squarable_coordinates(function, "points", view);
     const std::size_t n = view.size();
     detail::check_cluster_count(function, "k", k, n);
     detail::check_kmeans_options(function, options, n);
@@ -220,6 +222,7 @@ KMeansResult kmeans(const S& points, const Eigen::MatrixBase<Matrix>& initial_ce
   if constexpr (detail::check_point_set<S, Metric>()) {
     const auto& view = cairn::points(points);
     detail::validate_points(function, "points", view);
+    if constexpr (detail::squares_coordinates<Metric>) detail::require_squarable_coordinates(function, "points", view);
     const std::size_t n = view.size();
     KMeansCentres start = detail::checked_centres(function, initial_centres, n, view.dimension());
     detail::check_kmeans_options(function, options, n);
@@ -252,6 +255,7 @@ std::vector<cluster_label> kmeans_predict(const S& points, const Eigen::MatrixBa
   if constexpr (detail::check_point_set<S, Metric>()) {
     const auto& view = cairn::points(points);
     detail::validate_points(function, "points", view);
+    if constexpr (detail::squares_coordinates<Metric>) detail::require_squarable_coordinates(function, "points", view);
     const std::size_t n = view.size();
     const std::size_t d = view.dimension();
     if (centres.rows() == 0) detail::throw_invalid(function, "centres", "must have at least one row");

@@ -8,6 +8,7 @@
 #include <string_view>
 #include <vector>
 
+#include "cairn/core/detail/magnitude.hpp"
 #include "cairn/core/error.hpp"
 #include "cairn/core/point_set.hpp"
 #include "cairn/measure/contingency.hpp"
@@ -34,6 +35,7 @@ ClusterScatter cluster_scatter(const S& points, const L& labels) {
   constexpr std::string_view function = "cairn::cluster_scatter";
   const auto& view = cairn::points(points);
   detail::validate_points(function, "points", view);
+  detail::require_squarable_coordinates(function, "points", view);
   const auto label_values = values_view(labels);
   detail::require_same_size(function, "labels", label_values.size(), "points", view.size());
   const std::size_t n = view.size();

@@ -13,6 +13,7 @@
 #include <string_view>
 #include <vector>
 
+#include "cairn/core/detail/magnitude.hpp"
 #include "cairn/core/detail/kernel_isa.hpp"
 #include "cairn/core/detail/nearest_centre.hpp"
 #include "cairn/core/error.hpp"
@@ -73,6 +74,7 @@ std::vector<double> silhouette_samples(const S& points, const L& labels, Metric 
   if constexpr (detail::check_point_set<S, Metric>()) {
     const auto& view = cairn::points(points);
     detail::validate_points(function, "points", view);
+    if constexpr (detail::squares_coordinates<Metric>) detail::require_squarable_coordinates(function, "points", view);
     const std::size_t n = view.size();
     auto codes = detail::validity_codes(function, labels, n);  // (no structured binding: lambdas capture these)
     const std::size_t k = codes.first;
@@ -170,6 +172,7 @@ double davies_bouldin(const S& points, const L& labels) {
   constexpr std::string_view function = "cairn::davies_bouldin";
   const auto& view = cairn::points(points);
   detail::validate_points(function, "points", view);
+  detail::require_squarable_coordinates(function, "points", view);
   const std::size_t n = view.size();
   const std::size_t d = view.dimension();
   auto [k, code] = detail::validity_codes(function, labels, n);

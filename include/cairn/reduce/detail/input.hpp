@@ -9,6 +9,7 @@
 
 #include <Eigen/Core>
 
+#include "cairn/core/detail/magnitude.hpp"
 #include "cairn/core/error.hpp"
 #include "cairn/core/point_set.hpp"
 
@@ -21,6 +22,7 @@ Eigen::MatrixXd reduction_matrix(std::string_view function, std::string_view arg
                                  std::size_t min_points) {
   const auto view = cairn::points(x);
   validate_points(function, argument, view, min_points);
+  require_squarable_coordinates(function, argument, view);  // covariances are sums of squares
   const auto n = static_cast<Eigen::Index>(view.size());
   const auto d = static_cast<Eigen::Index>(view.dimension());
   if constexpr (eigen_dense<S>) {
