@@ -5,7 +5,13 @@
 # Usage: cmake -DSOURCE_DIR=... -P check_reliability.cmake
 cmake_minimum_required(VERSION 3.20)
 get_filename_component(SOURCE_DIR "${SOURCE_DIR}" ABSOLUTE)
-file(STRINGS ${SOURCE_DIR}/docs/reliability.md doc_lines)
+# Read as text and split on newlines: file(STRINGS) would split a line at ";" and glue lines across an unbalanced
+# "[" (messages quote intervals such as "(0, 1]"), losing rows.
+file(READ ${SOURCE_DIR}/docs/reliability.md doc_text)
+string(REPLACE ";" "," doc_text "${doc_text}")
+string(REPLACE "[" "(" doc_text "${doc_text}")
+string(REPLACE "]" ")" doc_text "${doc_text}")
+string(REPLACE "\n" ";" doc_lines "${doc_text}")
 set(doc_ids)
 foreach(line IN LISTS doc_lines)
   if(line MATCHES "^\\| `((lib|cli)\\.[A-Za-z0-9_.-]+)` \\|")

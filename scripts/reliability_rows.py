@@ -21,16 +21,27 @@ for path in sorted((root / "tests" / "reliability").glob("*_rows_test.cpp")):
     text = path.read_text()
     for m in re.finditer(r'((?://[^\n]*\n)*)TEST_CASE\("(lib\.[A-Za-z0-9_.-]+): ', text):
         comments, row_id = m.group(1), m.group(2)
-        fields = dict(re.findall(r"// (input|entry|outcome): (.*)", comments))
+        fields = {}
+        key = None
+        for line in comments.splitlines():  # a field may continue on the next comment lines (clang-format wraps)
+            f = re.match(r"// (input|entry|outcome): (.*)", line)
+            if f:
+                key = f.group(1)
+                fields[key] = f.group(2).strip()
+            elif key and line.startswith("// ") and not line.startswith("// ----"):
+                fields[key] += " " + line[3:].strip()
+            else:
+                key = None
         body = text[m.end():]
         nxt = body.find("\nTEST_CASE(")
         body = body if nxt < 0 else body[:nxt]
         outcome = fields.get("outcome")
         if outcome is None:
-            s = re.search(r'==\s*"((?:[^"\\]|\\.)*)"', body)
+            s = re.search(r'==\s*((?:"(?:[^"\\]|\\.)*"\s*)+)', body)
             if not s:
                 sys.exit(f"{path.name}: {row_id}: no `// outcome:` and no asserted message")
-            message = s.group(1).replace('\\"', '"').replace("\\\\", "\\")
+            pieces = re.findall(r'"((?:[^"\\]|\\.)*)"', s.group(1))  # adjacent literals, as clang-format splits them
+            message = "".join(pieces).replace('\\"', '"').replace("\\\\", "\\")
             kind = "invalid_input"
             for prefix in ("invalid_input", "limit_exceeded"):
                 if message.startswith(prefix + ": "):

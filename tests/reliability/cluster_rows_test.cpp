@@ -197,10 +197,8 @@ TEST_CASE("lib.cluster.prune.identical: identical points form one cluster", "[re
 
 // entry: `DensityMstClusterer::fit`
 // input: coordinates near ±1e200
-TEST_CASE(
-    "lib.cluster.DensityMstClusterer.fit_overflow: fit on coordinates near 1e200 names fit, not an internal "
-    "field",
-    "[reliability][cluster]") {
+TEST_CASE("lib.cluster.DensityMstClusterer.fit_overflow: fit near 1e200 names fit, not a field",
+          "[reliability][cluster]") {
   cairn::DensityMstClusterer<> clusterer;
   CHECK(outcome([&] { (void)clusterer.fit(huge_points()); }) ==
         "invalid_input: cairn::DensityMstClusterer::fit: points[0][0] = 9.9999999999999997e+199: magnitude must be at "
@@ -520,10 +518,8 @@ TEST_CASE("lib.cluster.agglomerative.nan: a NaN coordinate is named", "[reliabil
 }
 
 // input: 1000 points, average linkage, memory limit 1 MB (the matrix is 8 MB)
-TEST_CASE(
-    "lib.cluster.agglomerative.over_memory_limit: a distance matrix past the memory limit throws "
-    "limit_exceeded",
-    "[reliability][cluster]") {
+TEST_CASE("lib.cluster.agglomerative.over_memory_limit: a matrix past the limit throws limit_exceeded",
+          "[reliability][cluster]") {
   const cairn::testing::MemoryLimit limit(1'000'000);
   cairn::AgglomerativeOptions options;
   options.linkage = cairn::Linkage::average;
