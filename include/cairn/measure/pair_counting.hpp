@@ -23,14 +23,26 @@ struct PairCounts {
 
 namespace detail {
 
+/// m(m − 1)/2, halving the even factor first: exact for every m ≤ 2^32 (the most pair_counts accepts).
 constexpr std::uint64_t pairs_of(std::size_t m) noexcept {
-  return static_cast<std::uint64_t>(m) * static_cast<std::uint64_t>(m == 0 ? 0 : m - 1) / 2;
+  const auto a = static_cast<std::uint64_t>(m);
+  const std::uint64_t b = a == 0 ? 0 : a - 1;
+  return a % 2 == 0 ? (a / 2) * b : a * (b / 2);
 }
+
+/// The most items pair_counts takes: 2^32, so that every pair count (at most 2^63) and the adjusted Rand index's
+/// 128-bit products (at most 2^126) are exact.
+inline constexpr std::uint64_t max_pair_counting_items = std::uint64_t{1} << 32;
 
 }  // namespace detail
 
 /// Unordered pair counts of a contingency table (exact integers). O(cells + rows + columns).
+/// Throws cairn::invalid_input for a table of more than 2^32 items (their pair counts would overflow 64 bits).
 inline PairCounts pair_counts(const ContingencyTable& table) {
+  if (table.total > detail::max_pair_counting_items) {
+    detail::throw_invalid("cairn::pair_counts", "table.total", table.total,
+                          "must be at most 4294967296 (2^32): the pair counts of more items overflow 64 bits");
+  }
   std::uint64_t same_both = 0;
   for (const auto& cell : table.cells) same_both += detail::pairs_of(cell.count);
   std::uint64_t same_truth = 0;

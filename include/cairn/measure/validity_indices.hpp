@@ -75,6 +75,7 @@ std::vector<double> silhouette_samples(const S& points, const L& labels, Metric 
     const auto& view = cairn::points(points);
     detail::validate_points(function, "points", view);
     if constexpr (detail::squares_coordinates<Metric>) detail::require_squarable_coordinates(function, "points", view);
+    if (threads.count < 0) detail::throw_invalid(function, "threads.count", threads.count, "must be >= 0");
     const std::size_t n = view.size();
     auto codes = detail::validity_codes(function, labels, n);  // (no structured binding: lambdas capture these)
     const std::size_t k = codes.first;

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <new>
 #include <span>
 #include <type_traits>
@@ -15,6 +16,7 @@
 #include <vector>
 
 #include "cairn/core/detail/huge_pages.hpp"
+#include "cairn/core/error.hpp"
 
 namespace cairn::detail {
 
@@ -120,6 +122,23 @@ using Buffer = std::vector<T, BufferAllocator<T>>;
 
 struct NoPayload {};
 
+/// The digit counts and offsets are 32-bit (half the cache of 64-bit ones): the most keys one radix sort takes is
+/// 2^32 − 1, every count and offset then exact. build_ranking refuses 2^32 samples or more before it sorts; this
+/// check keeps the sort itself from wrapping a count if a caller does not.
+inline void check_radix_count(std::size_t keys) {
+  if (keys > std::numeric_limits<std::uint32_t>::max()) {
+    throw_invalid("cairn::detail::radix_sort_bits", "keys.size()", keys, "must be below 2^32 (32-bit digit counts)");
+  }
+}
+
+/// Turns digit counts into the offsets of each digit's first key (an exclusive prefix sum) and returns the total.
+/// Exact while the counts sum to less than 2^32 (check_radix_count).
+inline std::uint32_t counts_to_offsets(std::uint32_t* count, std::size_t bins) noexcept {
+  std::uint32_t sum = 0;
+  for (std::size_t b = 0; b < bins; ++b) sum += std::exchange(count[b], sum);
+  return sum;
+}
+
 /// LSD radix sort of `keys` on their lowest `bits` bits (all other bits must be 0), moving `payload[i]` with
 /// `keys[i]` unless Payload is NoPayload. Digits of at most 12 bits, as few passes as the bits need; a digit on
 /// which all keys agree costs no pass. `scratch` / `payload_scratch` hold at least keys.size() elements;
@@ -132,6 +151,7 @@ void radix_sort_bits(std::span<Key> keys, std::span<Key> scratch, unsigned bits,
   constexpr bool with_payload = !std::is_same_v<Payload, NoPayload>;
   const std::size_t k = keys.size();
   if (k < 2 || bits == 0) return;
+  check_radix_count(k);
   const unsigned passes = (bits + 11) / 12;
   const unsigned digit = (bits + passes - 1) / passes;
   if (k <= 24) {  // insertion sort: cheaper than clearing digit counts
@@ -178,8 +198,7 @@ void radix_sort_bits(std::span<Key> keys, std::span<Key> scratch, unsigned bits,
   for (unsigned p = 0; p < passes; ++p) {
     std::uint32_t* count = counts.data() + p * bins;
     if (std::any_of(count, count + bins, [k](std::uint32_t c) { return c == k; })) continue;
-    std::uint32_t sum = 0;
-    for (std::size_t b = 0; b < bins; ++b) sum += std::exchange(count[b], sum);  // counts become offsets
+    counts_to_offsets(count, bins);
     const unsigned shift = p * digit;
     for (std::size_t i = 0; i < k; ++i) {
       const Key key = source[i];
