@@ -183,7 +183,7 @@ template <CoordinatePointSet S>
       for (Eigen::Index j = 0; j < c; ++j) w_init(i, j) = standard_normal(rng);
   }
   const int threads = options.threads.count;
-  resolve_threads(threads);  // throws for a negative count
+  if (threads < 0) detail::throw_invalid(function, "options.threads.count", threads, "must be >= 0");
 
   FastIca model;
   model.samples = static_cast<std::size_t>(n);

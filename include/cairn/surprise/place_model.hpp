@@ -74,12 +74,8 @@ class EdcmPlaceModel {
   /// Throws cairn::invalid_input for W = 0 or W ≥ 2^32, a negative or non-finite pseudo-count, or posterior_prior with
   /// a zero pseudo-count.
   explicit EdcmPlaceModel(std::size_t vocabulary_size, EdcmPlaceOptions options = {})
-      : options_(options), word_slot_(vocabulary_size, 0) {
+      : options_(options), word_slot_(checked_vocabulary_size(vocabulary_size), 0) {
     constexpr std::string_view function = "cairn::EdcmPlaceModel";
-    if (vocabulary_size == 0) detail::throw_invalid(function, "vocabulary_size", vocabulary_size, "must be >= 1");
-    if (vocabulary_size > std::numeric_limits<std::uint32_t>::max()) {
-      detail::throw_invalid(function, "vocabulary_size", vocabulary_size, "must be < 2^32");
-    }
     if (!(std::isfinite(options.pseudo_count) && options.pseudo_count >= 0)) {
       detail::throw_invalid(function, "options.pseudo_count", options.pseudo_count, "must be finite and >= 0");
     }
@@ -257,6 +253,16 @@ class EdcmPlaceModel {
   }
 
  private:
+  /// W checked before the W-slot array is allocated (a W of 2^62 would otherwise throw std::length_error or
+  /// bad_alloc instead of naming the argument).
+  static std::size_t checked_vocabulary_size(std::size_t vocabulary_size) {
+    constexpr std::string_view function = "cairn::EdcmPlaceModel";
+    if (vocabulary_size == 0) detail::throw_invalid(function, "vocabulary_size", vocabulary_size, "must be >= 1");
+    if (vocabulary_size > std::numeric_limits<std::uint32_t>::max()) {
+      detail::throw_invalid(function, "vocabulary_size", vocabulary_size, "must be < 2^32");
+    }
+    return vocabulary_size;
+  }
   static constexpr std::size_t max_iterations = 200;
   static constexpr double tolerance = 1e-14;
 
