@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "cairn/core/error.hpp"
+#include "cairn/core/limits.hpp"
 #include "cairn/core/parallel.hpp"
 #include "cairn/core/random.hpp"
 #include "cairn/sdm/memory.hpp"
@@ -347,6 +348,10 @@ class ArithmeticSparseDistributedMemory {
   }
 
   void allocate() {
+    constexpr const char* fn = "cairn::ArithmeticSparseDistributedMemory";
+    // M·n address bytes, M·d float values and M write counts, checked before anything is allocated.
+    detail::require_memory_of(fn, "hard-location addresses", {parameters_.locations, parameters_.address_values, 1});
+    detail::require_memory_of(fn, "stored values", {parameters_.locations, parameters_.data_values, sizeof(float)});
     addresses_.assign(parameters_.locations * parameters_.address_values, 0);
     values_.assign(parameters_.locations * parameters_.data_values, 0.0F);
     write_counts_.assign(parameters_.locations, 0);

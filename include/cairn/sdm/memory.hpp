@@ -21,6 +21,7 @@
 #include "cairn/core/detail/hamming.hpp"
 #include "cairn/core/detail/huge_pages.hpp"
 #include "cairn/core/error.hpp"
+#include "cairn/core/limits.hpp"
 #include "cairn/core/parallel.hpp"
 #include "cairn/core/random.hpp"
 #include "cairn/sdm/bits.hpp"
@@ -632,7 +633,12 @@ class SparseDistributedMemory {
   }
 
   void allocate() {
+    constexpr const char* fn = "cairn::SparseDistributedMemory";
     words_ = bit_words(parameters_.address_bits);
+    // M·W address words and M·D counters, checked (a product that overflows, or past the memory limit, throws
+    // limit_exceeded before anything is allocated).
+    detail::require_memory_of(fn, "hard-location addresses", {parameters_.locations, words_, sizeof(std::uint64_t)});
+    detail::require_memory_of(fn, "counters", {parameters_.locations, parameters_.data_bits, sizeof(Counter)});
     addresses_.assign(parameters_.locations * words_, 0);
     counters_.assign(parameters_.locations * parameters_.data_bits, Counter{0});
   }

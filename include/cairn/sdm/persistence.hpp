@@ -19,6 +19,7 @@
 #include <utility>
 #include <vector>
 
+#include "cairn/core/limits.hpp"
 #include "cairn/core/detail/binary_format.hpp"
 #include "cairn/core/error.hpp"
 #include "cairn/sdm/bits.hpp"
@@ -296,6 +297,9 @@ struct SdmAccess {
       throw_invalid(fn, "stream", "locations × bits is out of range for this format (over 2^44)");
     }
     const std::size_t words = bit_words(m.parameters_.address_bits);
+    // The memory the file describes, against the memory limit, before its sections are read.
+    require_memory_of(fn, "hard-location addresses", {m.parameters_.locations, words, sizeof(std::uint64_t)});
+    require_memory_of(fn, "counters", {m.parameters_.locations, m.parameters_.data_bits, sizeof(Counter)});
     m.addresses_ =
         reader.section<std::uint64_t, sdm_vector<std::uint64_t>>(m.parameters_.locations * words, "addresses");
     const std::size_t rem = m.parameters_.address_bits % 64;

@@ -12,6 +12,7 @@
 
 #include <Eigen/Core>
 
+#include "cairn/core/limits.hpp"
 #include "cairn/core/error.hpp"
 #include "cairn/core/metric.hpp"
 #include "cairn/core/parallel.hpp"
@@ -156,9 +157,15 @@ Eigen::MatrixXd set_distance_matrix(const FeatureStore<T>& store, const SetDista
   constexpr std::string_view function = "cairn::set_distance_matrix";
   if (store.set_count() == 0) detail::throw_invalid(function, "store", "has no tracked sets");
   detail::check_penalty(function, options.penalty);
+  if (options.threads.count < 0) {
+    detail::throw_invalid(function, "options.threads.count", options.threads.count, "must be >= 0");
+  }
   const int threads = resolve_threads(options.threads.count);
   const auto s = static_cast<int>(options.symmetrisation);
   if (s < 0 || s > 3) detail::throw_invalid(function, "options.symmetrisation", s, "must be none, max, mean or min");
+  // The m × m matrix and its symmetrised copy.
+  detail::require_memory_of(function, "set distance matrix",
+                            {store.set_count(), store.set_count(), 2 * sizeof(double)});
   Eigen::MatrixXd distances;
   if constexpr (std::is_floating_point_v<T> && std::is_same_v<Metric, Euclidean>) {
     distances = detail::set_distances_euclidean(store, options.penalty, threads);
