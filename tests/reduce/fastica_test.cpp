@@ -196,7 +196,7 @@ TEST_CASE("fit_fastica: bad input is rejected with the library's messages", "[re
   CHECK(invalid_input_message([&] { (void)cairn::fit_fastica(m.x, wrong); }) ==
         "cairn::fit_fastica: options.initial_unmixing[0][0] = nan: must be finite");
   CHECK(invalid_input_message([&] { (void)cairn::fit_fastica(m.x, {.threads = {-1}}); }) ==
-        "cairn::resolve_threads: requested = -1: must be >= 0");
+        "cairn::fit_fastica: options.threads.count = -1: must be >= 0");
   // Rank-deficient whitening: 4 sources in 7 dimensions without noise have rank 4; a fifth component would whiten a
   // direction of zero variance and is reported, never divided by.
   const Eigen::MatrixXd exact = m.sources * Eigen::MatrixXd::Identity(4, 7);
