@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstdlib>
 #include <mutex>
 #include <stdexcept>
 #include <string>
@@ -65,7 +66,9 @@ TEST_CASE("an exception thrown in a block reaches the caller", "[core][parallel]
 
 TEST_CASE("thread counts resolve and are validated", "[core][parallel]") {
   const int hardware = cairn::hardware_threads();
-  CHECK(hardware == std::max(1, static_cast<int>(std::thread::hardware_concurrency())));
+  if (std::getenv("CAIRN_MAX_THREADS") == nullptr) {  // else the pool has that many (tests/threads checks it)
+    CHECK(hardware == std::max(1, static_cast<int>(std::thread::hardware_concurrency())));
+  }
   CHECK(cairn::resolve_threads(1) == 1);
   CHECK(cairn::resolve_threads(3) == std::min(3, hardware));
   CHECK(cairn::resolve_threads(0) == hardware);

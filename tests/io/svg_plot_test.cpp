@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstddef>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -195,6 +196,55 @@ TEST_CASE("svg: axis ranges cover the data, or are as given", "[io][svg]") {
   reference.scatter(std::vector<double>{0, 1}, std::vector<double>{0, 1}).vertical_line(3).horizontal_line(-2);
   CHECK(reference.ranges().first.second >= 3);
   CHECK(reference.ranges().second.first <= -2);
+}
+
+TEST_CASE("svg: data spanning nearly the whole double range gets finite ticks and coordinates", "[io][svg]") {
+  // hi − lo overflows to +inf for bounds near ±1.7e308; the ticks and the pixel mapping must not.
+  constexpr double largest = std::numeric_limits<double>::max();
+  const auto wide = cairn::io::nice_ticks(-1.7e308, 1.7e308);  // 3.4e308 / 6 = 5.7e307 -> 5e307
+  CHECK(wide.step == 5e307);
+  REQUIRE(wide.values.size() == 7);  // ±2e308 would be infinite: the ticks stop at ±1.5e308
+  CHECK(wide.values.front() == -1.5e308);
+  CHECK(wide.values.back() == 1.5e308);
+  CHECK(cairn::io::detail::tick_label(wide.values.back(), wide) == "1.5e308");
+  CHECK(cairn::io::nice_ticks(-largest, largest, 1).step == 1e308);  // the largest finite 1-2-5 step
+  CHECK(cairn::io::nice_step(largest, 1) == 1e308);
+  const auto top = cairn::io::nice_ticks(largest, largest);  // widened below the largest double only
+  CHECK(top.values.front() <= largest * 0.9);
+  for (const double v : top.values) CHECK(std::isfinite(v));
+
+  const std::vector<std::vector<double> > spans{
+      {-1.7e308, 1.7e308}, {-largest, largest}, {0, largest}, {largest, largest}, {-largest, -1e308}};
+  for (const bool equal_aspect : {false, true}) {
+    for (const auto& data : spans) {
+      INFO("data [" << data.front() << ", " << data.back() << "], equal aspect " << equal_aspect);
+      SvgPlot plot({.equal_aspect = equal_aspect});
+      plot.scatter(data, data).line(data, std::vector<double>(data.size(), 0.0));
+      const std::string svg = plot.str();
+      CHECK(xml_problem(svg) == "");
+      CHECK(svg.find("nan") == std::string::npos);
+      CHECK(svg.find("inf") == std::string::npos);
+      const auto [xr, yr] = plot.ranges();
+      CHECK(xr.first <= data.front());  // the axis still covers the data
+      CHECK(xr.second >= data.back());
+      CHECK(std::isfinite(xr.first));
+      CHECK(std::isfinite(xr.second));
+    }
+  }
+  // The two points land in the plot area's corners.
+  SvgPlot corners({});
+  corners.scatter(std::vector<double>{-1.7e308, 1.7e308}, std::vector<double>{-1.7e308, 1.7e308});
+  const std::string svg = corners.str();
+  CHECK(svg.find("<circle cx=\"616.00\" cy=\"24.00\"") != std::string::npos);  // right = 640 − 24, top = 24
+}
+
+TEST_CASE("svg: an interval one rounding step wide is widened, not split into 10^16 ticks", "[io][svg]") {
+  // [1, 1 + 2^-52]: a 1-2-5 step of its width would need ~10^16 ticks (and k += 1 stalls past 2^53).
+  const auto t = cairn::io::nice_ticks(1.0, 1.0 + 0x1p-52);
+  CHECK(t.values.size() <= 14);
+  CHECK(t.values.front() <= 1.0);
+  CHECK(t.values.back() >= 1.0 + 0x1p-52);
+  CHECK(t.step == Approx(0.02));  // as for lo == hi: [0.9, 1.1] in 10 steps
 }
 
 TEST_CASE("svg: equal aspect gives both axes the same scale", "[io][svg]") {

@@ -221,7 +221,8 @@ TEST_CASE("bad input: labels", "[roc][bad-input]") {
   CHECK(invalid_input_message([&] { (void)cairn::auc(scores, cairn::binary_labels(float_classes, 2.5)); }) ==
         "cairn::auc: labels[2] = nan: must not be NaN");
   // With binary_labels, any other value is simply negative.
-  CHECK(cairn::auc(scores, cairn::binary_labels(std::vector<int>{0, 2, 1, 1}, 1)) == 0.75);
+  const std::vector<int> three_classes{0, 2, 1, 1};
+  CHECK(cairn::auc(scores, cairn::binary_labels(three_classes, 1)) == 0.75);
 }
 
 TEST_CASE("bad input: options", "[roc][bad-input]") {

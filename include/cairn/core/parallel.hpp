@@ -18,19 +18,21 @@
 
 namespace cairn {
 
-/// How many threads a parallel algorithm may use. 0 = all the hardware offers; counts above the hardware's are
-/// capped to it (see resolve_threads).
+/// How many threads a parallel algorithm may use. 0 = all the hardware offers; counts above hardware_threads()
+/// (Threads{100000}, say) are capped to it (see resolve_threads), which never changes a result.
 struct Threads {
   int count = 0;
 };
 
-/// The number of hardware threads (std::thread::hardware_concurrency(), at least 1, read once per process):
-/// the most any cairn algorithm runs on at once, and the size of the thread pool.
+/// The most threads any cairn algorithm runs on at once, and the size of the thread pool:
+/// std::thread::hardware_concurrency(), or the environment variable CAIRN_MAX_THREADS when it is set to an
+/// integer ≥ 1 (to stay below a container's quota, or to test more threads than the machine has); at least 1,
+/// at most 256. Read once per process, on first use.
 inline int hardware_threads() noexcept { return detail::ThreadPool::hardware_threads(); }
 
 /// The thread count a request resolves to: hardware_threads() for 0, min(requested, hardware_threads())
-/// otherwise (more threads than the hardware runs at once would only add switching; results do not depend on
-/// the count). Throws invalid_input for a negative request.
+/// otherwise (more threads than the pool has would only add switching; results do not depend on the count).
+/// Throws invalid_input for a negative request.
 inline int resolve_threads(int requested) {
   if (requested < 0) detail::throw_invalid("cairn::resolve_threads", "requested", requested, "must be >= 0");
   const int hardware = hardware_threads();

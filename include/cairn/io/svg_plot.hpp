@@ -51,37 +51,62 @@ struct AxisTicks {
 inline constexpr std::array<const char*, 8> okabe_ito_palette{"#0072B2", "#D55E00", "#009E73", "#E69F00",
                                                               "#CC79A7", "#56B4E9", "#000000", "#F0E442"};
 
-/// The 1-2-5 step (times a power of ten) nearest to span / target_intervals. Requires span > 0, finite.
-inline double nice_step(double span, int target_intervals = 6) {
-  detail::require(std::isfinite(span) && span > 0, "cairn::io::nice_step", "span", span, "must be finite and > 0");
-  detail::require(target_intervals >= 1, "cairn::io::nice_step", "target_intervals", target_intervals, "must be >= 1");
-  const double raw = span / target_intervals;
+namespace detail {
+
+/// The 1-2-5 step (times a power of ten) nearest to `raw` > 0, at most 1e308 (the largest finite such step;
+/// `raw` may be +inf, for an interval whose width overflows).
+inline double nice_step_near(double raw) {
+  constexpr double largest = 1e308;
+  if (!(raw < largest)) return largest;
   const double magnitude = std::pow(10.0, std::floor(std::log10(raw)));
   const double normalised = raw / magnitude;
   const double factor = normalised < 1.5 ? 1 : normalised < 3.5 ? 2 : normalised < 7.5 ? 5 : 10;
-  return factor * magnitude;
+  return std::min(largest, factor * magnitude);
+}
+
+/// hi − lo halved, computed without overflow for any finite lo <= hi (|lo|, |hi| up to the largest double).
+inline double half_width(double lo, double hi) noexcept { return hi / 2 - lo / 2; }
+
+}  // namespace detail
+
+/// The 1-2-5 step (times a power of ten) nearest to span / target_intervals, at most 1e308. Requires span > 0,
+/// finite.
+inline double nice_step(double span, int target_intervals = 6) {
+  detail::require(std::isfinite(span) && span > 0, "cairn::io::nice_step", "span", span, "must be finite and > 0");
+  detail::require(target_intervals >= 1, "cairn::io::nice_step", "target_intervals", target_intervals, "must be >= 1");
+  return detail::nice_step_near(span / target_intervals);
 }
 
 /// Ticks covering [lo, hi]: the first tick <= lo, the last >= hi, about `target_intervals` intervals between.
-/// lo == hi is widened to an interval around the value. O(number of ticks).
-/// Throws cairn::invalid_input for non-finite bounds or lo > hi.
+/// lo == hi, or an interval too narrow to tell from its ends' rounding (hi − lo below 1e-12 of their magnitude),
+/// is widened to an interval around the value. Ticks that would lie beyond the largest double (bounds within a
+/// step of ±1.8e308) are left out, so there the first (last) tick may fall inside [lo, hi]. O(number of ticks).
+/// Throws cairn::invalid_input for non-finite bounds, lo > hi or target_intervals < 1.
 inline AxisTicks nice_ticks(double lo, double hi, int target_intervals = 6) {
   constexpr std::string_view function = "cairn::io::nice_ticks";
   detail::require_finite(function, "lo", lo);
   detail::require_finite(function, "hi", hi);
   detail::require(lo <= hi, function, "lo", lo, "must be <= hi = " + detail::format_value(hi));
-  if (lo == hi) {
-    const double pad = lo == 0 ? 1 : std::fabs(lo) * 0.1;
-    lo -= pad;
-    hi += pad;
+  detail::require(target_intervals >= 1, function, "target_intervals", target_intervals, "must be >= 1");
+  constexpr double largest = std::numeric_limits<double>::max();
+  const double magnitude = std::max(std::fabs(lo), std::fabs(hi));
+  if (detail::half_width(lo, hi) <= magnitude * 0.5e-12) {
+    const double mid = lo / 2 + hi / 2;
+    const double pad = mid == 0 ? 1 : std::fabs(mid) * 0.1;
+    lo = std::max(-largest, mid - pad);
+    hi = std::min(largest, mid + pad);
   }
   AxisTicks ticks;
-  ticks.step = nice_step(hi - lo, target_intervals);
+  // (hi − lo) / target without overflow: the halves' difference is finite for any finite bounds.
+  ticks.step = detail::nice_step_near(detail::half_width(lo, hi) / target_intervals * 2);
   ticks.decimals = std::max(0, static_cast<int>(-std::floor(std::log10(ticks.step) + 1e-9)));
   const double first = std::floor(lo / ticks.step + 1e-9);
   const double last = std::ceil(hi / ticks.step - 1e-9);
+  // The interval spans a few steps (at most 2·target_intervals + 2, and more only when the step is capped at
+  // 1e308), so k counts exactly.
   for (double k = first; k <= last; k += 1) {
     const double v = k * ticks.step;
+    if (!std::isfinite(v)) continue;  // beyond the largest double
     ticks.values.push_back(std::fabs(v) < ticks.step * 1e-9 ? 0.0 : v);
   }
   return ticks;
@@ -308,8 +333,13 @@ class SvgPlot {
     AxisTicks x_ticks, y_ticks;
     std::vector<LegendEntry> legend;  // empty: no legend drawn
     double legend_x = 0, legend_y = 0, legend_w = 0, legend_h = 0;
-    [[nodiscard]] double px(double x) const { return left + (x - x0) / (x1 - x0) * (right - left); }
-    [[nodiscard]] double py(double y) const { return bottom - (y - y0) / (y1 - y0) * (bottom - top); }
+    // Halved differences: finite even for data near ±1.8e308, where x − x0 would overflow.
+    [[nodiscard]] double px(double x) const {
+      return left + detail::half_width(x0, x) / detail::half_width(x0, x1) * (right - left);
+    }
+    [[nodiscard]] double py(double y) const {
+      return bottom - detail::half_width(y0, y) / detail::half_width(y0, y1) * (bottom - top);
+    }
   };
 
   static void check_range(const std::optional<std::pair<double, double>>& range, std::string_view argument) {
@@ -474,7 +504,9 @@ inline SvgPlot::Frame SvgPlot::frame(double legend_reserve) const {
   const auto axis = [](const std::optional<std::pair<double, double>>& fixed, double lo, double hi) {
     if (fixed) return *fixed;
     const AxisTicks t = nice_ticks(lo, hi);
-    return std::pair{t.values.front(), t.values.back()};
+    if (t.values.empty()) return std::pair{lo, hi};
+    // The ticks cover [lo, hi] except next to the largest double, where they stop short of it.
+    return std::pair{std::min(lo, t.values.front()), std::max(hi, t.values.back())};
   };
   const auto inside = [](double lo, double hi, int target) {
     AxisTicks t = nice_ticks(lo, hi, target);
@@ -513,14 +545,17 @@ inline SvgPlot::Frame SvgPlot::frame(double legend_reserve) const {
   f.left = (options_.y_label.empty() ? 8 : 30) + std::max(24.0, y_label_width(y_axis_ticks(y_target))) + 12;
 
   if (options_.equal_aspect) {
-    const double sx = (f.right - f.left) / (f.x1 - f.x0);
-    const double sy = (f.bottom - f.top) / (f.y1 - f.y0);
+    // Pixels per half data unit (halved widths do not overflow), then the wider range kept, the other widened
+    // about its middle (within the finite doubles).
+    constexpr double largest = std::numeric_limits<double>::max();
+    const double sx = (f.right - f.left) / detail::half_width(f.x0, f.x1);
+    const double sy = (f.bottom - f.top) / detail::half_width(f.y0, f.y1);
     if (sx > sy) {
-      const double half = (f.right - f.left) / sy / 2, mid = (f.x0 + f.x1) / 2;
-      f.x0 = mid - half, f.x1 = mid + half;
+      const double half = (f.right - f.left) / sy, mid = f.x0 / 2 + f.x1 / 2;
+      f.x0 = std::max(-largest, mid - half), f.x1 = std::min(largest, mid + half);
     } else {
-      const double half = (f.bottom - f.top) / sx / 2, mid = (f.y0 + f.y1) / 2;
-      f.y0 = mid - half, f.y1 = mid + half;
+      const double half = (f.bottom - f.top) / sx, mid = f.y0 / 2 + f.y1 / 2;
+      f.y0 = std::max(-largest, mid - half), f.y1 = std::min(largest, mid + half);
     }
   }
 

@@ -37,6 +37,11 @@ BinaryLabels<V> binary_labels(const V& values, value_type_of_t<V> positive) {
   return BinaryLabels<V>{values, std::move(positive)};
 }
 
+/// Deleted: BinaryLabels keeps a reference to its values, which a temporary would leave dangling
+/// (`auto l = binary_labels(std::vector<int>{…}, 1);` then `auc(scores, l)` reads freed memory). Name the labels.
+template <ValueSequence V>
+BinaryLabels<V> binary_labels(const V&& values, value_type_of_t<V> positive) = delete;
+
 /// Scores: a contiguous range or Eigen vector of an arithmetic type (float, double, integers).
 template <class S>
 concept ScoreSequence =

@@ -1,6 +1,7 @@
 // The process-wide thread pool behind cairn::parallel_for and cairn::ordered_parallel_for.
 //
-// One pool per process, created on first use with hardware_threads() − 1 workers (the calling thread is the
+// One pool per process, created on first use with hardware_threads() − 1 workers (CAIRN_MAX_THREADS overrides the
+// hardware's count) (the calling thread is the
 // remaining participant). Workers sleep on a condition variable while no job is posted. A job is a function
 // run(context, participant) that the caller runs as participant 0 and that up to `helpers` idle workers join as
 // participants 1, 2, …; the caller never waits for a worker to wake up, only for the workers that did join to
@@ -12,6 +13,7 @@
 #include <algorithm>
 #include <condition_variable>
 #include <cstddef>
+#include <cstdlib>
 #include <mutex>
 #include <system_error>
 #include <thread>
@@ -29,11 +31,24 @@ class ThreadPool {
     return *pool;
   }
 
-  /// std::thread::hardware_concurrency(), at least 1, read once (the call reads a system file on Linux).
+  /// The most threads cairn runs on: the environment variable CAIRN_MAX_THREADS when it holds an integer ≥ 1,
+  /// else std::thread::hardware_concurrency(); at least 1 and at most max_pool_threads. Read once per process
+  /// (the call reads a system file on Linux).
   static int hardware_threads() noexcept {
-    static const int threads = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+    static const int threads = [] {
+      long count = static_cast<long>(std::thread::hardware_concurrency());
+      if (const char* text = std::getenv("CAIRN_MAX_THREADS"); text != nullptr && *text != '\0') {
+        char* end = nullptr;
+        const long requested = std::strtol(text, &end, 10);
+        if (*end == '\0' && requested >= 1) count = requested;
+      }
+      return static_cast<int>(std::clamp<long>(count, 1, max_pool_threads));
+    }();
     return threads;
   }
+
+  /// A fixed upper bound on the pool's size, whatever the hardware or CAIRN_MAX_THREADS says.
+  static constexpr int max_pool_threads = 256;
 
   /// Threads the pool can run a job on: its workers plus the calling thread.
   [[nodiscard]] int size() const noexcept { return workers_ + 1; }
