@@ -139,6 +139,57 @@ TEST_CASE("global network: one region over every sample learns the shared best p
         }) == "cairn::train_global_network: options.sweeps = 0: must be at least 1");
 }
 
+TEST_CASE("global network and case-based learning: the reward by input gives the by-row model",
+          "[reinforce][baselines]") {
+  std::vector<std::size_t> blob;
+  const Eigen::MatrixXd x = three_blobs(12, 5, blob);
+  const cairn::ParameterCodec codec({cairn::ParameterGroup::linear("p", 3, 0.0, 1.0)});
+  const cairn::RewardFunction by_row = [](std::size_t i, std::span<const double> p) {
+    return 1.0 - std::fabs(p[0] - static_cast<double>(i % 8)) / 8.0;
+  };
+  // The callback finds its training row by its features (the rows are distinct).
+  const auto row_of = [&x](std::span<const double> features) {
+    for (Eigen::Index i = 0; i < x.rows(); ++i) {
+      bool same = static_cast<std::size_t>(x.cols()) == features.size();
+      for (Eigen::Index j = 0; same && j < x.cols(); ++j) same = x(i, j) == features[static_cast<std::size_t>(j)];
+      if (same) return static_cast<std::size_t>(i);
+    }
+    return std::numeric_limits<std::size_t>::max();
+  };
+  bool all_found = true;
+  const cairn::FeatureRewardFunction by_input = [&](std::span<const double> features, std::span<const double> p) {
+    const std::size_t i = row_of(features);
+    if (i == std::numeric_limits<std::size_t>::max()) {
+      all_found = false;
+      return 0.0;
+    }
+    return by_row(i, p);
+  };
+  const cairn::GlobalNetworkOptions global{.components = 2, .sweeps = 10, .seed = 3};
+  const auto ga = cairn::train_global_network(x, codec, by_row, global);
+  const auto gb = cairn::train_global_network(x, codec, by_input, global);
+  CHECK(all_found);
+  CHECK(ga.regions[0].mean_reward == gb.regions[0].mean_reward);
+  const auto wa = ga.networks[0].weights(), wb = gb.networks[0].weights();
+  CHECK(std::vector<double>(wa.begin(), wa.end()) == std::vector<double>(wb.begin(), wb.end()));
+  const cairn::CaseBasedOptions cases{.partition = {.components = 2, .k_max = 5}, .seed = 2};
+  const auto ca = cairn::train_case_based(x, codec, by_row, cases);
+  const auto cb = cairn::train_case_based(x, codec, by_input, cases);
+  CHECK(all_found);
+  CHECK(ca.cases == cb.cases);
+  REQUIRE(ca.best.size() == cb.best.size());
+  for (std::size_t k = 0; k < ca.best.size(); ++k) {
+    CHECK(ca.best[k].indices == cb.best[k].indices);
+    CHECK(ca.best[k].reward == cb.best[k].reward);
+  }
+  CHECK(invalid_input_message([&] {
+          (void)cairn::train_global_network(x, codec, cairn::FeatureRewardFunction{}, global);
+        }) == "cairn::train_global_network: reward: must not be empty");
+  CHECK(invalid_input_message([&] {
+          (void)cairn::train_case_based(x, codec, cairn::FeatureRewardFunction{}, cases);
+        }) == "cairn::train_case_based: reward: must not be empty");
+}
+
 TEST_CASE("fixed choice: the same decoded parameters for every input", "[reinforce][baselines]") {
   const cairn::ParameterCodec codec = cairn::phoenix_codec();
   const cairn::FixedChoice fixed = cairn::fixed_choice(codec, {4, 9, 15, 9});

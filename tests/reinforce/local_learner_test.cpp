@@ -222,6 +222,80 @@ TEST_CASE("local learner: progress hears every sweep; the loop stops once the me
   }
 }
 
+/// The training row whose features are exactly `features` (the rows of the toy are distinct), or rows() if none.
+template <class Matrix>
+Eigen::Index row_with_features(const Matrix& rows, std::span<const double> features) {
+  for (Eigen::Index i = 0; i < rows.rows(); ++i) {
+    bool same = static_cast<std::size_t>(rows.cols()) == features.size();
+    for (Eigen::Index j = 0; same && j < rows.cols(); ++j) {
+      same = static_cast<double>(rows(i, j)) == features[static_cast<std::size_t>(j)];
+    }
+    if (same) return i;
+  }
+  return rows.rows();
+}
+
+TEST_CASE("local learner: the reward by input gets each training row's features and gives the by-row model",
+          "[reinforce][local]") {
+  const Toy toy = toy_blobs(20, 5);
+  auto options = toy_options(1);
+  options.sweeps = 15;
+  // By input: the callback sees the raw features of a training row (never the projected inputs); it finds the row
+  // and answers what the by-row reward answers for it.
+  std::vector<std::size_t> calls(static_cast<std::size_t>(toy.features.rows()), 0);
+  bool all_found = true;
+  const auto by_row = toy_reward(toy);
+  const cairn::FeatureRewardFunction by_input = [&](std::span<const double> features, std::span<const double> p) {
+    const Eigen::Index i = row_with_features(toy.features, features);
+    if (i == toy.features.rows()) {
+      all_found = false;
+      return 0.0;
+    }
+    ++calls[static_cast<std::size_t>(i)];
+    return by_row(static_cast<std::size_t>(i), p);
+  };
+  const cairn::LocalModel a = cairn::train_local_networks(toy.features, toy_codec(), by_row, options);
+  const cairn::LocalModel b = cairn::train_local_networks(toy.features, toy_codec(), by_input, options);
+  CHECK(all_found);
+  REQUIRE(a.region_count() == b.region_count());
+  CHECK(a.centres == b.centres);
+  for (std::size_t k = 0; k < a.region_count(); ++k) {
+    CHECK(a.regions[k].samples == b.regions[k].samples);
+    CHECK(a.regions[k].mean_reward == b.regions[k].mean_reward);
+    const auto wa = a.networks[k].weights(), wb = b.networks[k].weights();
+    CHECK(std::vector<double>(wa.begin(), wa.end()) == std::vector<double>(wb.begin(), wb.end()));
+    // every sample of the region asked once per sweep the region ran
+    for (const std::size_t i : b.regions[k].samples) CHECK(calls[i] == b.regions[k].mean_reward.size());
+  }
+  // Float features in column-major order: the callback gets the row's values as doubles; 2 threads, same model.
+  const Eigen::MatrixXf narrow = toy.features.cast<float>();
+  options.threads = {2};
+  const cairn::FeatureRewardFunction float_by_input = [&](std::span<const double> features, std::span<const double> p) {
+    const Eigen::Index i = row_with_features(narrow, features);
+    return i == narrow.rows() ? 0.0 : by_row(static_cast<std::size_t>(i), p);
+  };
+  const cairn::LocalModel c = cairn::train_local_networks(narrow, toy_codec(), by_row, options);
+  const cairn::LocalModel d = cairn::train_local_networks(narrow, toy_codec(), float_by_input, options);
+  REQUIRE(c.region_count() == d.region_count());
+  for (std::size_t k = 0; k < c.region_count(); ++k) CHECK(c.regions[k].mean_reward == d.regions[k].mean_reward);
+  CHECK(d.regions[0].mean_reward.back() > 0.0);
+  // Bad rewards and an empty callback are rejected as for the by-row form.
+  options.sweeps = 2;
+  const cairn::FeatureRewardFunction too_big = [](std::span<const double>, std::span<const double>) { return 1.5; };
+  CHECK(invalid_input_message([&] {
+          (void)cairn::train_local_networks(toy.features, toy_codec(), too_big, options);
+        }).find("cairn::train_local_networks: reward(sample ") == 0);
+  const cairn::FeatureRewardFunction not_a_number = [](std::span<const double>, std::span<const double>) {
+    return std::nan("");
+  };
+  CHECK(invalid_input_message([&] {
+          (void)cairn::train_local_networks(toy.features, toy_codec(), not_a_number, options);
+        }).find("= nan: must be in [0, 1]") != std::string::npos);
+  CHECK(invalid_input_message([&] {
+          (void)cairn::train_local_networks(toy.features, toy_codec(), cairn::FeatureRewardFunction{}, options);
+        }) == "cairn::train_local_networks: reward: must not be empty");
+}
+
 TEST_CASE("local learner: bad input is rejected", "[reinforce][local]") {
   const Toy toy = toy_blobs(10, 7);
   const auto codec = toy_codec();

@@ -72,6 +72,18 @@ template <class Derived>
   return model;
 }
 
+/// train_global_network with the reward given the sample's raw features, `reward(features, parameters)` (as for
+/// train_local_networks' FeatureRewardFunction overload); otherwise the same.
+template <class Derived>
+[[nodiscard]] LocalModel train_global_network(const Eigen::MatrixBase<Derived>& features, const ParameterCodec& codec,
+                                              const FeatureRewardFunction& reward,
+                                              const GlobalNetworkOptions& options = {},
+                                              const ProgressFunction& progress = {}) {
+  if (!reward) detail::throw_invalid("cairn::train_global_network", "reward", "must not be empty");
+  const InputMatrix rows = detail::feature_rows(features);
+  return train_global_network(features, codec, detail::reward_of_rows(rows, reward), options, progress);
+}
+
 /// How case-based learning searches the parameter indices of one case.
 struct ParameterSearchOptions {
   /// Exhaustive search when the codec has at most this many index combinations (Π 2^bits_g), else the seeded search.
@@ -256,6 +268,17 @@ template <class Derived>
       },
       options.threads.count);
   return model;
+}
+
+/// train_case_based with the reward given the case's raw features, `reward(features, parameters)` (as for
+/// train_local_networks' FeatureRewardFunction overload); otherwise the same.
+template <class Derived>
+[[nodiscard]] CaseBasedModel train_case_based(const Eigen::MatrixBase<Derived>& features, const ParameterCodec& codec,
+                                              const FeatureRewardFunction& reward,
+                                              const CaseBasedOptions& options = {}) {
+  if (!reward) detail::throw_invalid("cairn::train_case_based", "reward", "must not be empty");
+  const InputMatrix rows = detail::feature_rows(features);
+  return train_case_based(features, codec, detail::reward_of_rows(rows, reward), options);
 }
 
 /// Fixed parameters for every input (Peng & Bhanu's "no learning" baseline: the segmenter's defaults).

@@ -94,9 +94,17 @@ struct LocalLearnerOptions {
   Threads threads{};                  ///< regions train in parallel; results are identical for any count
 };
 
-/// The reward callback: reward(sample, parameters) for the training input in row `sample`, with the parameter
-/// values the network chose (decoded by the codec), must return a number in [0, 1].
+/// The reward callback by row: reward(sample, parameters) for the training input in row `sample`, with the parameter
+/// values the network chose (decoded by the codec), must return a number in [0, 1]. The form to use when the reward
+/// needs more than the features (the image behind row `sample`, say).
 using RewardFunction = std::function<double(std::size_t sample, std::span<const double> parameters)>;
+/// The reward callback by input: reward(features, parameters) with the training row's raw features (its d values as
+/// doubles, in column order, valid during the call) and the decoded parameter values, must return a number in
+/// [0, 1] — Peng & Bhanu's (1998, Fig. 5) "reward(input, parameters)". Every learner that takes a RewardFunction
+/// also takes this form and gives the same model when the two rewards agree. Pass a lambda with explicit parameter
+/// types (a generic `[](auto, auto)` lambda fits both forms and is ambiguous).
+using FeatureRewardFunction =
+    std::function<double(std::span<const double> features, std::span<const double> parameters)>;
 /// The progress callback (never called concurrently: calls from parallel regions are serialised).
 using ProgressFunction = std::function<void(const LocalProgress&)>;
 
@@ -115,6 +123,20 @@ Eigen::MatrixXd as_feature_row(std::string_view function, const Eigen::MatrixBas
   if (features.rows() != 1 && features.cols() == 1) return features.transpose().template cast<double>();
   if (features.rows() != 1) throw_invalid(function, "features.rows()", features.rows(), "must be 1");
   return features.template cast<double>();
+}
+
+/// The training features as a row-major double matrix (one contiguous row per sample, for FeatureRewardFunction).
+template <class Derived>
+InputMatrix feature_rows(const Eigen::MatrixBase<Derived>& features) {
+  return features.template cast<double>();
+}
+
+/// The by-row reward that hands row `sample` of `rows` to a by-input reward. Both must outlive the result.
+inline RewardFunction reward_of_rows(const InputMatrix& rows, const FeatureRewardFunction& reward) {
+  return [&rows, &reward](std::size_t sample, std::span<const double> parameters) {
+    const auto row = rows.row(static_cast<Eigen::Index>(sample));
+    return reward(std::span<const double>(row.data(), static_cast<std::size_t>(row.size())), parameters);
+  };
 }
 
 /// The row of `centres` nearest to `x` in squared Euclidean distance (the first of equals).
@@ -325,7 +347,8 @@ inline void train_regions(std::string_view function, LocalModel& model, const In
 /// network of Bernoulli units (inputs → options.hidden → codec.output_count()) per region by the loop of their Fig. 5:
 /// sweep the region's samples in order; for each, sample the network, decode its bits with `codec`, ask
 /// `reward(sample, parameters)` and update the weights (options.reinforce); stop after options.sweeps sweeps or when
-/// a sweep's mean reward reaches options.reward_threshold. `progress` (may be empty) hears of every sweep.
+/// a sweep's mean reward reaches options.reward_threshold. `progress` (may be empty) hears of every sweep. (The
+/// overload below takes a FeatureRewardFunction, `reward(features, parameters)`, instead.)
 ///
 /// Deterministic: region k draws from Rng::stream(options.seed, k), so the result is identical for any thread
 /// count. Complexity: PCA O(n·d² + d³), k-means for every K, then per sweep one reward call and O(network weights)
@@ -355,6 +378,20 @@ template <class Derived>
   model.k_scores = std::move(partition.scores);
   detail::train_regions(function, model, inputs, partition.labels, reward, progress, options);
   return model;
+}
+
+/// train_local_networks with the reward given the sample's input: `reward(features, parameters)` receives the
+/// training row's d raw features (as doubles) instead of its index; everything else — options, determinism,
+/// thread safety, complexity, exceptions — as the by-row form, and the same model when the rewards agree. Keeps a
+/// row-major double copy of `features` (n·d doubles) during training.
+template <class Derived>
+[[nodiscard]] LocalModel train_local_networks(const Eigen::MatrixBase<Derived>& features, const ParameterCodec& codec,
+                                              const FeatureRewardFunction& reward,
+                                              const LocalLearnerOptions& options = {},
+                                              const ProgressFunction& progress = {}) {
+  if (!reward) detail::throw_invalid("cairn::train_local_networks", "reward", "must not be empty");
+  const InputMatrix rows = detail::feature_rows(features);
+  return train_local_networks(features, codec, detail::reward_of_rows(rows, reward), options, progress);
 }
 
 }  // namespace cairn
