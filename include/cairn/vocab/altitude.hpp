@@ -25,10 +25,12 @@ inline double reduce_angle(double theta) noexcept {
 #else
 #define CAIRN_DETAIL_VOCAB_INLINE inline
 #endif
-/// The wrapped difference of two angles already in [0, 2π).
+/// The wrapped difference of two angles already in [0, 2π). ByMasks: the wrap chosen by bit masks, for the AVX2 and
+/// wider copies of the penalised distance pass (see choose_double); same value either way.
+template <bool ByMasks = false>
 CAIRN_DETAIL_VOCAB_INLINE double angle_gap(double reduced_1, double reduced_2) noexcept {
   const double x = std::fabs(reduced_1 - reduced_2);
-  return x > std::numbers::pi ? two_pi - x : x;
+  return choose_double<ByMasks>(x > std::numbers::pi, two_pi - x, x);
 }
 }  // namespace detail
 

@@ -9,6 +9,7 @@
 #include <cstddef>
 
 #include "cairn/core/detail/kernel_isa.hpp"
+#include "cairn/core/detail/simd.hpp"
 #include "cairn/vocab/altitude.hpp"
 
 #define CAIRN_KERNEL_BODY "cairn/vocab/detail/penalised_rows.hpp"
@@ -41,9 +42,14 @@ void penalised_squared_row(const T* __restrict squared, const double* __restrict
     for (std::size_t c = 0; c < count; ++c) out[c] = static_cast<double>(squared[c]);
     return;
   }
+  // In copies of four or more double lanes the conditionals (the angle's wrap, the exp's clamps) are made by bit
+  // masks, so that GCC vectorises the loop under -ftrapping-math (it if-converts conditional values only with
+  // AVX-512 masking: with plain conditionals the AVX2 copy ran scalar, 6–7× slower than the AVX-512 one). In the
+  // two-lane and scalar copies plain conditionals are faster. Same values either way.
+  constexpr bool by_masks = simd::Vec<double>::width >= 4;
   for (std::size_t c = 0; c < count; ++c) {
-    const double x = angle_gap(theta, angle[c]);
-    const double f = 1.0 + a * exp_polynomial(b * exp_polynomial(k * x));
+    const double x = angle_gap<by_masks>(theta, angle[c]);
+    const double f = 1.0 + a * exp_polynomial<by_masks>(b * exp_polynomial<by_masks>(k * x));
     out[c] = static_cast<double>(squared[c]) * (f * f);
   }
 }
