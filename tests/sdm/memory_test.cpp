@@ -214,6 +214,64 @@ TEST_CASE("sdm: activate_many equals activate cue by cue, for every instruction 
                     Catch::Contains("cues[1].size()"));
 }
 
+TEST_CASE("sdm: activate_many with the nearest and selected-coordinate rules equals activate cue by cue",
+          "[sdm][memory]") {
+  static const auto isas = cairn::testing::kernel_isas_under_test("sdm batched activation (nearest)");
+  CAIRN_TEST_FOR_EACH_KERNEL_ISA(isas);
+  // 9000 locations: two scan blocks and a partial one. N = 24 makes distances tie often (ties go to the lower
+  // index); k = 5000 needs candidates from several blocks; k = 9000 takes every location.
+  for (const std::size_t bits : {24U, 300U, 1000U}) {
+    for (const std::size_t k : {1U, 7U, 5000U, 9000U}) {
+      auto p = small(bits, 9000, 0);
+      p.activation = cairn::SdmActivation::nearest;
+      p.nearest = k;
+      const cairn::SparseDistributedMemory<> memory(p);
+      cairn::Rng rng(22);
+      std::vector<cairn::BitVector> cues;
+      for (int c = 0; c < 9; ++c) cues.push_back(cairn::BitVector::random(bits, rng));
+      cues.push_back(memory.address(8999));
+      cues.push_back(cues.front());  // a cue twice
+      for (const int threads : {1, 2}) {
+        INFO("bits " << bits << ", k " << k << ", threads " << threads);
+        const auto many = memory.activate_many(cues, cairn::Threads{threads});
+        REQUIRE(many.size() == cues.size());
+        for (std::size_t c = 0; c < cues.size(); ++c) {
+          const auto one = memory.activate(cues[c], cairn::Threads{1});
+          CHECK(one.size() == k);
+          CHECK(many[c].locations == one.locations);
+          CHECK(many[c].distances == one.distances);
+        }
+        const auto reads = memory.read_many(cues, cairn::Threads{threads});
+        CHECK(reads[2].sums == memory.read(cues[2]).sums);
+      }
+    }
+  }
+}
+
+TEST_CASE("sdm: activate_many with Jaeckel's selected coordinates equals activate cue by cue", "[sdm][memory]") {
+  for (const std::size_t k : {1U, 3U, 8U}) {
+    auto p = small(200, 9000, 0);
+    p.activation = cairn::SdmActivation::selected_coordinates;
+    p.selected_coordinates = k;
+    const cairn::SparseDistributedMemory<> memory(p);
+    cairn::Rng rng(23);
+    std::vector<cairn::BitVector> cues;
+    for (int c = 0; c < 12; ++c) cues.push_back(cairn::BitVector::random(200, rng));
+    cues.push_back(memory.address(4097));  // agrees with location 4097 everywhere
+    for (const int threads : {1, 2}) {
+      INFO("k " << k << ", threads " << threads);
+      const auto many = memory.activate_many(cues, cairn::Threads{threads});
+      REQUIRE(many.size() == cues.size());
+      for (std::size_t c = 0; c < cues.size(); ++c) {
+        const auto one = memory.activate(cues[c], cairn::Threads{1});
+        CHECK(many[c].locations == one.locations);
+        CHECK(many[c].distances == one.distances);
+      }
+      CHECK(std::find(many.back().locations.begin(), many.back().locations.end(), 4097) != many.back().locations.end());
+    }
+  }
+}
+
 TEST_CASE("sdm: activation by radius matches a brute-force scan for every instruction set", "[sdm][memory]") {
   const cairn::SparseDistributedMemory<> memory(small(300, 5000, 128));
   cairn::Rng rng(5);

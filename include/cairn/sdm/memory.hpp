@@ -374,14 +374,18 @@ class SparseDistributedMemory {
     return detail::concatenate_active_sets(parts);
   }
 
-  /// The activations of several addresses, result[c] = activate(cues[c]). With the radius rule the addresses are
-  /// read once for all the cues: each block of locations (about 64 KiB of addresses, which stays in the core's L2
-  /// cache) is tested against every cue before the next block is read (with VPOPCNTDQ, each 8 locations against 8
-  /// cues at a time while they are in L1), so B cues cost about one pass of memory traffic plus B times the
-  /// XOR/popcount arithmetic, instead of B passes (see the speed section of docs/sdm.md). The other rules activate each
-  /// cue in turn. Cost: O(M·N/64·B) operations, one pass over the M·N/8 bytes of addresses (radius). Throws
-  /// cairn::invalid_input for a cue of the wrong width. Thread safety: as activate(); the results are the same for any
-  /// thread count.
+  /// The activations of several addresses, result[c] = activate(cues[c]) (the same sets, for every rule), with the
+  /// addresses read once for all the cues instead of once per cue. Radius rule: each block of locations (about
+  /// 64 KiB of addresses, which stays in the core's L2 cache) is tested against every cue before the next block is
+  /// read (with VPOPCNTDQ, each 8 locations against 8 cues at a time while they are in L1), so B cues cost about
+  /// one pass of memory traffic plus B times the XOR/popcount arithmetic (see the speed section of docs/sdm.md).
+  /// Nearest rule: the same pass computes every cue's distances to a block, keeps the block's k nearest per cue,
+  /// and the blocks' candidates are merged (the k least (distance, index) pairs: ties to the lower index, as
+  /// activate). Selected-coordinate rule: each location's k coordinates and address are read once and tested
+  /// against every cue. Cost: O(M·N/64·B) operations and one pass over the M·N/8 bytes of addresses (radius,
+  /// nearest, plus O(B·M) selection and O(B·k·M/4096) merging for nearest); O(M·k·B) tests and one pass over the
+  /// M·k coordinates (selected coordinates). Throws cairn::invalid_input for a cue of the wrong width. Thread
+  /// safety: as activate(); the results are the same for any thread count.
   [[nodiscard]] std::vector<SdmActiveSet> activate_many(std::span<const BitVector> cues, Threads threads = {}) const {
     constexpr const char* fn = "cairn::SparseDistributedMemory::activate_many";
     for (std::size_t c = 0; c < cues.size(); ++c) {
@@ -389,10 +393,12 @@ class SparseDistributedMemory {
     }
     std::vector<SdmActiveSet> out;
     out.reserve(cues.size());
-    if (parameters_.activation != SdmActivation::radius || cues.size() <= 1) {
+    if (cues.size() <= 1) {
       for (const auto& cue : cues) out.push_back(activate(cue, threads));
       return out;
     }
+    if (parameters_.activation == SdmActivation::nearest) return nearest_many(cues, threads);
+    if (parameters_.activation == SdmActivation::selected_coordinates) return selected_many(cues, threads);
     const std::size_t blocks = block_count(parameters_.locations, detail::sdm_scan_block);
     std::vector<std::vector<SdmActiveSet>> parts(cues.size(), std::vector<SdmActiveSet>(blocks));  // [cue][block]
     const detail::hamming_kernel kernel = detail::hamming_kernel_for(detail::active_kernel_isa());
@@ -579,6 +585,94 @@ class SparseDistributedMemory {
   }
 
  private:
+  /// activate_many for the nearest rule (see there): one pass of the addresses, each block's k nearest per cue,
+  /// then the blocks' candidates merged per cue.
+  [[nodiscard]] std::vector<SdmActiveSet> nearest_many(std::span<const BitVector> cues, Threads threads) const {
+    const std::size_t blocks = block_count(parameters_.locations, detail::sdm_scan_block);
+    const std::size_t cue_count = cues.size();
+    const std::size_t k = parameters_.nearest;
+    std::vector<std::vector<std::uint64_t>> candidates(blocks * cue_count);  // [block · B + cue]
+    const detail::hamming_kernel kernel = detail::hamming_kernel_for(detail::active_kernel_isa());
+    const std::size_t sub =
+        std::clamp<std::size_t>(detail::sdm_batch_bytes / (words_ * sizeof(std::uint64_t)), 1, detail::sdm_scan_block);
+    parallel_for(
+        blocks,
+        [&](std::size_t b) {
+          const std::size_t first = b * detail::sdm_scan_block;
+          const std::size_t count = std::min(detail::sdm_scan_block, parameters_.locations - first);
+          std::vector<std::uint32_t> d(cue_count * count);  // [cue · count + row]
+          for (std::size_t s = 0; s < count; s += sub) {    // each sub-block against every cue while it is in L2
+            const std::size_t n = std::min(sub, count - s);
+            const std::uint64_t* rows = addresses_.data() + (first + s) * words_;
+            for (std::size_t c = 0; c < cue_count; ++c) {
+              detail::hamming_rows(kernel, rows, words_, cues[c].words().data(), n, d.data() + c * count + s);
+            }
+          }
+          const std::size_t keep = std::min(k, count);
+          for (std::size_t c = 0; c < cue_count; ++c) {
+            std::vector<std::uint64_t>& keys = candidates[b * cue_count + c];
+            keys.resize(count);  // (distance, index): ties go to the lower index
+            for (std::size_t i = 0; i < count; ++i) keys[i] = (std::uint64_t{d[c * count + i]} << 32) | (first + i);
+            std::nth_element(keys.begin(), keys.begin() + static_cast<std::ptrdiff_t>(keep - 1), keys.end());
+            keys.resize(keep);
+          }
+        },
+        threads.count);
+    std::vector<SdmActiveSet> out(cue_count);
+    for (std::size_t c = 0; c < cue_count; ++c) {
+      std::vector<std::uint64_t> keys;
+      for (std::size_t b = 0; b < blocks; ++b) {
+        const auto& part = candidates[b * cue_count + c];
+        keys.insert(keys.end(), part.begin(), part.end());
+      }
+      // The k least keys of the union are the k least of all M: each block kept its own k least.
+      std::nth_element(keys.begin(), keys.begin() + static_cast<std::ptrdiff_t>(k - 1), keys.end());
+      keys.resize(k);
+      std::sort(keys.begin(), keys.end(),
+                [](std::uint64_t a, std::uint64_t b) { return (a & 0xffffffffULL) < (b & 0xffffffffULL); });
+      for (const auto key : keys) {
+        out[c].locations.push_back(static_cast<std::size_t>(key & 0xffffffffULL));
+        out[c].distances.push_back(static_cast<std::uint32_t>(key >> 32));
+      }
+    }
+    return out;
+  }
+
+  /// activate_many for the selected-coordinate rule (see there): each location read once, tested for every cue.
+  [[nodiscard]] std::vector<SdmActiveSet> selected_many(std::span<const BitVector> cues, Threads threads) const {
+    const std::size_t blocks = block_count(parameters_.locations, detail::sdm_scan_block);
+    const std::size_t cue_count = cues.size();
+    const std::size_t k = parameters_.selected_coordinates;
+    std::vector<std::vector<SdmActiveSet>> parts(cue_count, std::vector<SdmActiveSet>(blocks));  // [cue][block]
+    parallel_for(
+        blocks,
+        [&](std::size_t b) {
+          const std::size_t first = b * detail::sdm_scan_block;
+          const std::size_t last = std::min(parameters_.locations, first + detail::sdm_scan_block);
+          for (std::size_t i = first; i < last; ++i) {
+            const std::uint64_t* row = addresses_.data() + i * words_;
+            const std::uint32_t* coordinate = coordinates_.data() + i * k;
+            for (std::size_t c = 0; c < cue_count; ++c) {
+              const auto a = cues[c].words();
+              bool match = true;
+              for (std::size_t j = 0; j < k && match; ++j) {
+                const std::size_t bit = coordinate[j];
+                match = (((row[bit >> 6] ^ a[bit >> 6]) >> (bit & 63)) & 1U) == 0;
+              }
+              if (match) {
+                parts[c][b].locations.push_back(i);
+                parts[c][b].distances.push_back(0);
+              }
+            }
+          }
+        },
+        threads.count);
+    std::vector<SdmActiveSet> out;
+    out.reserve(cue_count);
+    for (const auto& p : parts) out.push_back(detail::concatenate_active_sets(p));
+    return out;
+  }
+
   friend struct detail::SdmAccess;
   struct placed_tag {};
   struct unallocated_tag {};  // persistence fills the arrays section by section

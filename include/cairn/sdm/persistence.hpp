@@ -69,6 +69,7 @@ namespace detail {
 
 inline constexpr std::array<char, 8> sdm_magic{'C', 'A', 'I', 'R', 'N', 'S', 'D', 'M'};
 inline constexpr std::array<char, 8> arithmetic_sdm_magic{'C', 'A', 'I', 'R', 'N', 'A', 'S', 'D'};  // (its own header)
+inline constexpr std::array<char, 8> arithmetic_sequence_sdm_magic{'C', 'A', 'I', 'R', 'N', 'A', 'S', 'Q'};
 inline constexpr std::size_t sdm_header_bytes = 128;
 inline constexpr std::uint32_t sdm_byte_order_mark = 0x01020304U;
 // Sanity bounds checked before anything is allocated (a header passes its CRC, but may come from a newer writer).
@@ -208,6 +209,10 @@ inline SdmFileInfo read_sdm_header(SdmReader& reader) {
   reader.read(h, sdm_header_bytes, "header");
   if (has_sdm_magic(h, arithmetic_sdm_magic)) {
     throw_invalid(fn, "stream", "holds an arithmetic SDM (magic \"CAIRNASD\"): use load_arithmetic_sdm");
+  }
+  if (has_sdm_magic(h, arithmetic_sequence_sdm_magic)) {
+    throw_invalid(fn, "stream",
+                  "holds an arithmetic sequence memory (magic \"CAIRNASQ\"): use load_arithmetic_sequence_sdm");
   }
   if (!has_sdm_magic(h, sdm_magic)) {
     throw_invalid(fn, "stream", "not a cairn SDM file (the first 8 bytes are not \"CAIRNSDM\")");
