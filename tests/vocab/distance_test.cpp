@@ -3,7 +3,9 @@
 // eqs. 2–4, for every copy of the SIMD kernel, every thread count and every symmetrisation; bad input.
 #include <cairn/vocab/distance.hpp>
 
+#include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -267,6 +269,99 @@ TEST_CASE("binary descriptors: the set-distance matrix under Hamming", "[vocab][
   options.penalty.enabled = true;
   const Eigen::MatrixXd P = cairn::set_distance_matrix(store, options);
   CHECK(P(1, 0) == Approx(cairn::AltitudePenalty{}(0.0)));
+}
+
+TEST_CASE("binary descriptors and other metrics: the generic path against a brute-force loop, any thread count",
+          "[vocab][distance]") {
+  // 25 sets of 1-6 features: 192-bit binary descriptors under Hamming, and the same bits as 0/1 floats under L1
+  // (the same distances), with the altitude penalty; the brute force writes eqs. 2-4 with std::exp and popcounts.
+  std::mt19937_64 engine(31);
+  std::uniform_real_distribution<double> angle(0.0, std::numbers::pi / 2);
+  constexpr std::size_t words = 3, sets = 25;
+  cairn::FeatureStore<std::uint64_t> bits(words);
+  cairn::FeatureStore<float> floats(words * 64);
+  std::vector<std::vector<std::array<std::uint64_t, words>>> raw(sets);
+  std::vector<std::vector<double>> theta(sets);
+  for (std::size_t s = 0; s < sets; ++s) {
+    const std::size_t n = 1 + engine() % 6;
+    Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> as_floats(static_cast<Eigen::Index>(n),
+                                                                                    Eigen::Index{words * 64});
+    for (std::size_t k = 0; k < n; ++k) {
+      std::array<std::uint64_t, words> d{};
+      for (auto& w : d) w = engine() & engine();  // sparse-ish bits: distances of every size
+      raw[s].push_back(d);
+      theta[s].push_back(angle(engine));
+      for (std::size_t b = 0; b < words * 64; ++b) {
+        as_floats(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(b)) =
+            static_cast<float>((d[b / 64] >> (b % 64)) & 1U);
+      }
+    }
+    bits.add_set(raw[s], theta[s]);
+    floats.add_set(as_floats, theta[s]);
+  }
+  const cairn::AltitudePenalty f;
+  const auto penalty = [&](double x) { return 1.0 + f.a * std::exp(f.b * std::exp(f.c * x)); };
+  Eigen::MatrixXd expected(sets, sets);
+  for (std::size_t i = 0; i < sets; ++i) {
+    for (std::size_t j = 0; j < sets; ++j) {
+      double sum = 0.0;
+      for (std::size_t k = 0; k < raw[i].size(); ++k) {
+        double best = std::numeric_limits<double>::infinity();
+        for (std::size_t l = 0; l < raw[j].size(); ++l) {
+          int h = 0;
+          for (std::size_t w = 0; w < words; ++w) h += std::popcount(raw[i][k][w] ^ raw[j][l][w]);
+          const double gap = std::fabs(theta[i][k] - theta[j][l]);
+          best = std::min(best, static_cast<double>(h) * penalty(gap));
+        }
+        sum += best;
+      }
+      expected(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = sum / static_cast<double>(raw[i].size());
+    }
+  }
+  cairn::SetDistanceOptions options;
+  options.symmetrisation = cairn::Symmetrisation::none;
+  options.threads.count = 1;
+  const Eigen::MatrixXd hamming_1 = cairn::set_distance_matrix(bits, options);
+  const Eigen::MatrixXd l1_1 = cairn::set_distance_matrix(floats, options, cairn::L1{});
+  options.threads.count = 2;
+  const Eigen::MatrixXd hamming_2 = cairn::set_distance_matrix(bits, options);
+  const Eigen::MatrixXd l1_2 = cairn::set_distance_matrix(floats, options, cairn::L1{});
+  CHECK((hamming_1.array() == hamming_2.array()).all());  // thread-count invariant, to the bit
+  CHECK((l1_1.array() == l1_2.array()).all());
+  for (Eigen::Index i = 0; i < expected.rows(); ++i) {
+    for (Eigen::Index j = 0; j < expected.cols(); ++j) {
+      INFO("sets " << i << ", " << j);
+      CHECK(hamming_1(i, j) == Approx(expected(i, j)).epsilon(1e-12).margin(1e-300));
+      CHECK(l1_1(i, j) == Approx(expected(i, j)).epsilon(1e-12).margin(1e-300));
+      if (i == j) CHECK(hamming_1(i, j) == 0.0);
+    }
+  }
+  CHECK(hamming_1(0, 1) > 0.0);
+  // The pairwise form agrees with the matrix.
+  CHECK(cairn::set_distance(bits, 3, 7) == hamming_1(3, 7));
+}
+
+TEST_CASE("the masked and the plain conditionals of the penalty's exp and angle wrap give the same bits",
+          "[vocab][distance]") {
+  const auto same = [](double a, double b) {
+    return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
+  };
+  for (double y = -800.0; y <= 800.0; y += 0.37) {
+    CHECK(same(cairn::detail::exp_polynomial<true>(y), cairn::detail::exp_polynomial<false>(y)));
+  }
+  for (const double y : {-708.0, 709.0, -1e300, 1e300, -std::numeric_limits<double>::infinity(),
+                         std::numeric_limits<double>::infinity(), -0.0}) {
+    CHECK(same(cairn::detail::exp_polynomial<true>(y), cairn::detail::exp_polynomial<false>(y)));
+  }
+  CHECK(std::isnan(cairn::detail::exp_polynomial<true>(std::nan(""))));
+  CHECK(std::isnan(cairn::detail::exp_polynomial<false>(std::nan(""))));
+  for (double a = 0.0; a < 2 * std::numbers::pi; a += 0.05) {
+    for (const double b : {0.0, 0.3, std::numbers::pi, 4.0, 6.2}) {
+      CHECK(same(cairn::detail::angle_gap<true>(a, b), cairn::detail::angle_gap<false>(a, b)));
+    }
+  }
+  CHECK(cairn::detail::select_double(true, 1.5, -2.0) == 1.5);
+  CHECK(cairn::detail::select_double(false, 1.5, -2.0) == -2.0);
 }
 
 TEST_CASE("set distances: bad input", "[vocab][distance]") {
