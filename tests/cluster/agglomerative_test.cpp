@@ -498,3 +498,48 @@ TEST_CASE("agglomerative: the full-matrix chain's kernels equal the scalar copy 
     }
   }
 }
+
+TEST_CASE("agglomerative: the full-matrix chain's lazily completed rows give the eager condensed chain's merges",
+          "[agglomerative]") {
+  // The full-matrix chain does not mirror a rewritten row into its column; rows are completed from the rows
+  // rewritten since, when scanned, merged or carried through a compaction. Against the condensed chain (which
+  // writes every entry when it changes) on the same distances: long runs between scans of a row, several
+  // compactions (n = 1500 halves to 93 live clusters), and data made of ties: integer points in a small box, exact
+  // duplicates, and evenly spaced points on a line (every neighbour distance equal, long chains).
+  using cairn::detail::LinkageUpdate;
+  const LinkageUpdate rule = GENERATE(LinkageUpdate::complete, LinkageUpdate::average, LinkageUpdate::ward);
+  const int shape = GENERATE(0, 1, 2);
+  INFO("rule " << static_cast<int>(rule) << ", data " << shape);
+  const std::size_t n = 1500;
+  RowMatrix x;
+  if (shape == 0) {
+    x = (random_points(99, n, 3) * 2.0).array().round().matrix();  // a 3-D box of integers: many equal distances
+  } else if (shape == 1) {
+    const RowMatrix base = random_points(7, n / 3, 5);
+    x.resize(static_cast<Eigen::Index>(n), 5);
+    for (Eigen::Index i = 0; i < x.rows(); ++i) x.row(i) = base.row(i % base.rows());  // each point three times
+  } else {
+    x.resize(static_cast<Eigen::Index>(n), 1);
+    for (Eigen::Index i = 0; i < x.rows(); ++i) x(i, 0) = static_cast<double>((i * 7) % x.rows());  // 0 … n−1
+  }
+  const auto isa = cairn::detail::active_kernel_isa();
+  const Eigen::MatrixXd m = square_distances(x);
+  auto square = cairn::detail::square_from(
+      n, [&](std::size_t i, std::size_t j) { return m(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)); },
+      1);
+  cairn::detail::CondensedMatrix condensed(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t j = i + 1; j < n; ++j) {
+      condensed[cairn::detail::condensed_index(n, i, j)] =
+          m(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j));
+    }
+  }
+  const auto lazy = cairn::detail::nn_chain_square(square, rule, isa);
+  const auto eager = cairn::detail::nn_chain(condensed, n, rule, isa);
+  REQUIRE(lazy.height.size() == n - 1);
+  std::size_t differences = 0;
+  for (std::size_t r = 0; r + 1 < n; ++r) {
+    if (lazy.a[r] != eager.a[r] || lazy.b[r] != eager.b[r] || lazy.height[r] != eager.height[r]) ++differences;
+  }
+  CHECK(differences == 0);
+}

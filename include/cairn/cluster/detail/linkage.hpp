@@ -235,11 +235,17 @@ CAIRN_DETAIL_NO_CONTRACT inline void lance_williams_rows(LinkageUpdate rule, con
 
 /// nn_chain on the full symmetric matrix D (overwritten; +∞ on the diagonal): the same steps, merges and
 /// heights, but every scan reads a contiguous row (first_minimum_penalised in the copy `isa`, with +∞ added for
-/// dead clusters, so a dead cluster's column is never written) and the update reads and writes rows; per merge
-/// one column is written, y's, mirrored from its new row for the live clusters. When half the slots are dead the
-/// matrix is compacted in place to the live clusters (order kept, so "least index" still means the least
-/// cluster), which keeps the rows short and, towards the end, the whole matrix in cache. O(n²) time, the n ×
-/// stride doubles of D and O(n) more.
+/// dead clusters, so a dead cluster's column is never written) and the update reads and writes rows. Column y is
+/// not mirrored when row y is rewritten (a strided write, a cache miss per live cluster): each row carries the
+/// merge count at which it was last complete (`synced`), each slot the merge count at which its row was last
+/// rewritten (`written`), and the rewritten slots are logged in merge order. Row i is current in column j when
+/// synced[i] ≥ written[j]; before row i is scanned or compacted its stale entries are pulled from the rows
+/// rewritten since (D(j, i) for each logged j whose latest rewrite that is; a slot rewritten twice is pulled once,
+/// a dead one never), which reads rows that are often still in cache; a row that dies first is never completed. The
+/// values pulled are the ones the mirror wrote, so the dendrogram is the same bit for bit. When half the slots are dead
+/// the matrix is compacted in place to the live clusters (order kept, so "least index" still means the least cluster),
+/// which keeps the rows short and, towards the end, the whole matrix in cache. O(n²) time, the n × stride doubles of D
+/// and O(n) more.
 inline RawMerges nn_chain_square(SquareMatrix& D, LinkageUpdate rule, kernel_isa isa) {
   constexpr double infinity = std::numeric_limits<double>::infinity();
   const std::size_t n = D.points();
@@ -260,13 +266,39 @@ inline RawMerges nn_chain_square(SquareMatrix& D, LinkageUpdate rule, kernel_isa
   std::iota(live.begin(), live.end(), std::size_t{0});
   std::vector<std::size_t> chain;  // slots
   chain.reserve(n);
+  // Lazy mirror: log[p] is the slot whose row merge p + 1 rewrote; written[s] the merge count at slot s's latest
+  // rewrite (0: never, or dead), synced[s] the merge count at which row s was last complete.
+  std::vector<std::size_t> log;
+  log.reserve(n);
+  std::vector<std::size_t> written(n, 0);
+  std::vector<std::size_t> synced(n, 0);
   const auto row = [&](std::size_t s) { return base + s * stride; };
+  std::vector<std::size_t> pending;  // sync's stale columns
+  pending.reserve(n);
+  const auto sync = [&](std::size_t s) {
+    pending.clear();
+    for (std::size_t p = synced[s]; p < log.size(); ++p) {
+      const std::size_t j = log[p];
+      if (written[j] == p + 1) pending.push_back(j);
+    }
+    synced[s] = log.size();
+    // Independent loads from other rows (most miss the cache): prefetched a few ahead.
+    double* const r = row(s);
+    constexpr std::size_t ahead = 8;
+    const std::size_t q = pending.size();
+    for (std::size_t t = 0; t < std::min(ahead, q); ++t) __builtin_prefetch(row(pending[t]) + s);
+    for (std::size_t t = 0; t < q; ++t) {
+      if (t + ahead < q) __builtin_prefetch(row(pending[t + ahead]) + s);
+      r[pending[t]] = row(pending[t])[s];
+    }
+  };
   for (std::size_t k = 0; k + 1 < n; ++k) {
     if (chain.empty()) chain.push_back(live.front());
     std::size_t x = 0, y = 0;
     double current = infinity;
     for (;;) {
       x = chain.back();
+      sync(x);
       const bool has_previous = chain.size() > 1;
       if (has_previous) {
         y = chain[chain.size() - 2];
@@ -288,6 +320,10 @@ inline RawMerges nn_chain_square(SquareMatrix& D, LinkageUpdate rule, kernel_isa
     }
     chain.resize(chain.size() - 2);
     if (x > y) std::swap(x, y);
+    // The rows the update reads must be complete: x was just scanned, but y may have been scanned before the
+    // previous merge (it was below the merged pair in the chain).
+    sync(x);
+    sync(y);
     const std::size_t nx = size[x], ny = size[y];
     merges.a[k] = id[x];
     merges.b[k] = id[y];
@@ -295,20 +331,23 @@ inline RawMerges nn_chain_square(SquareMatrix& D, LinkageUpdate rule, kernel_isa
     size[x] = 0;
     size_d[x] = 0.0;
     penalty[x] = infinity;
+    written[x] = 0;
     live.erase(std::lower_bound(live.begin(), live.end(), x));
     // Row y for every column (the dead ones get values never read: they are penalised).
     lance_williams_rows(rule, row(x), row(y), current, nx, ny, size_d.data(), m, isa);
     size[y] = nx + ny;
     size_d[y] = static_cast<double>(nx + ny);
     row(y)[y] = infinity;
-    const double* row_y = row(y);
-    for (const std::size_t i : live) row(i)[y] = row_y[i];
+    log.push_back(y);
+    written[y] = log.size();
+    synced[y] = log.size();
     if (live.size() >= 64 && 2 * live.size() <= m) {
       // Compact: live slot live[r] becomes slot r, rows of live.size() entries padded to 8. In place: every entry
-      // moves to a lower address, and rows and entries are moved in ascending order.
+      // moves to a lower address, and rows and entries are moved in ascending order. Stale entries move with their
+      // rows: the stamps and the log follow the slots (a dead slot's log entries point at slot m2, never written).
       const std::size_t m2 = live.size();
       const std::size_t stride2 = (m2 + 7) / 8 * 8;
-      std::vector<std::size_t> slot_of(m, m);
+      std::vector<std::size_t> slot_of(m + 1, m2);  // m: the previous sentinel
       for (std::size_t r = 0; r < m2; ++r) slot_of[live[r]] = r;
       for (std::size_t r = 0; r < m2; ++r) {
         const double* from = row(live[r]);
@@ -320,7 +359,11 @@ inline RawMerges nn_chain_square(SquareMatrix& D, LinkageUpdate rule, kernel_isa
         size[r] = size[live[r]];
         size_d[r] = size_d[live[r]];
         penalty[r] = 0.0;
+        written[r] = written[live[r]];
+        synced[r] = synced[live[r]];
       }
+      written[m2] = 0;
+      for (std::size_t& j : log) j = slot_of[j];
       for (std::size_t& c : chain) c = slot_of[c];
       std::iota(live.begin(), live.end(), std::size_t{0});
       m = m2;
