@@ -227,7 +227,8 @@ TEST_CASE("kmeans from given centres equals scikit-learn 1.2.1 KMeans (lloyd and
   const auto runs = sklearn_runs();
   REQUIRE(runs.size() == 40);
   KMEANS_FOR_EACH_KERNEL();
-  const auto algorithm = GENERATE(cairn::KMeansAlgorithm::lloyd, cairn::KMeansAlgorithm::hamerly);
+  const auto algorithm =
+      GENERATE(cairn::KMeansAlgorithm::lloyd, cairn::KMeansAlgorithm::hamerly, cairn::KMeansAlgorithm::elkan);
   for (const auto& run : runs) {
     INFO(run.name << " " << run.algorithm << " tol " << run.tol << " max_iter " << run.max_iter);
     const Matrix x = read_matrix(run.name + "_points.csv");
@@ -255,7 +256,8 @@ TEST_CASE("kmeans from given centres equals scikit-learn 1.2.1 KMeans (lloyd and
 
 TEST_CASE("kmeans equals the brute-force Lloyd oracle: fast and generic paths, both algorithms", "[kmeans][oracle]") {
   KMEANS_FOR_EACH_KERNEL();
-  const auto algorithm = GENERATE(cairn::KMeansAlgorithm::lloyd, cairn::KMeansAlgorithm::hamerly);
+  const auto algorithm =
+      GENERATE(cairn::KMeansAlgorithm::lloyd, cairn::KMeansAlgorithm::hamerly, cairn::KMeansAlgorithm::elkan);
   for (const auto& [seed, n, d, k] : std::vector<std::array<std::size_t, 4>>{
            {1, 50, 2, 3}, {2, 300, 5, 8}, {3, 1000, 16, 16}, {4, 2500, 3, 20}, {5, 700, 33, 5}}) {
     INFO("seed " << seed << " n " << n << " d " << d << " k " << k);
@@ -281,7 +283,8 @@ TEST_CASE("kmeans with sample weights equals the weighted oracle; integer weight
   std::vector<double> w(400);
   cairn::Rng rng(3);
   for (auto& v : w) v = static_cast<double>(cairn::uniform_index(rng, 4));  // 0 … 3, zeros included
-  const auto algorithm = GENERATE(cairn::KMeansAlgorithm::lloyd, cairn::KMeansAlgorithm::hamerly);
+  const auto algorithm =
+      GENERATE(cairn::KMeansAlgorithm::lloyd, cairn::KMeansAlgorithm::hamerly, cairn::KMeansAlgorithm::elkan);
   const auto result = cairn::kmeans(x, init, {.tolerance = 0.0, .algorithm = algorithm, .weights = w});
   check_same(result, oracle(x, init, 300, 0.0, w));
   // The same points repeated w_i times.
@@ -379,9 +382,57 @@ TEST_CASE("kmeans++ seeding: seeded, deterministic, restarts keep the least iner
   CHECK(many.inertia == least);
 }
 
+TEST_CASE("kmeans elkan gives Lloyd's result bit for bit: low and high k, ties, duplicates, empty clusters, float",
+          "[kmeans][elkan]") {
+  KMEANS_FOR_EACH_KERNEL();
+  // (seed, n, d, k, blobs): few centres on clustered data, many centres (most bounds prune centre by centre), many
+  // more centres than blobs (near ties between centres), and integer points (exact ties, duplicates).
+  for (const auto& [seed, n, d, k, blobs] : std::vector<std::array<std::size_t, 5>>{
+           {61, 3000, 8, 4, 4}, {62, 3000, 8, 64, 20}, {63, 2000, 3, 40, 3}, {64, 1500, 2, 25, 5}}) {
+    INFO("seed " << seed << " n " << n << " d " << d << " k " << k);
+    Matrix x = random_points(seed, n, d, blobs);
+    if (seed == 64) x = (x * 1.5).array().round().matrix();  // a small integer grid: ties and duplicates
+    const Matrix init = first_rows_as_centres(x, k, 3);
+    for (const double tolerance : {0.0, 1e-4}) {
+      const cairn::KMeansOptions lloyd{.tolerance = tolerance, .algorithm = cairn::KMeansAlgorithm::lloyd};
+      cairn::KMeansOptions elkan = lloyd;
+      elkan.algorithm = cairn::KMeansAlgorithm::elkan;
+      const auto want = cairn::kmeans(x, init, lloyd);
+      const auto got = cairn::kmeans(x, init, elkan);
+      CHECK(got.algorithm == cairn::KMeansAlgorithm::elkan);
+      CHECK(got.labels == want.labels);
+      CHECK(got.centres == want.centres);
+      CHECK(got.inertia == want.inertia);
+      CHECK(got.iterations == want.iterations);
+      CHECK(got.converged == want.converged);
+      const FloatMatrix xf = x.cast<float>();
+      const auto want_f = cairn::kmeans(xf, init, lloyd);
+      const auto got_f = cairn::kmeans(xf, init, elkan);
+      CHECK(got_f.labels == want_f.labels);
+      CHECK(got_f.centres == want_f.centres);
+      CHECK(got_f.iterations == want_f.iterations);
+    }
+  }
+  // Centres that start on top of each other and far away: empty clusters are refilled, and their moves feed the
+  // bounds.
+  const Matrix x = random_points(65, 800, 4, 3);
+  Matrix init = first_rows_as_centres(x, 12);
+  for (Eigen::Index c = 6; c < 12; ++c) init.row(c) = init.row(0);
+  init.row(11).setConstant(1e3);
+  const auto want = cairn::kmeans(x, init, {.tolerance = 0.0, .algorithm = cairn::KMeansAlgorithm::lloyd});
+  const auto got = cairn::kmeans(x, init, {.tolerance = 0.0, .algorithm = cairn::KMeansAlgorithm::elkan});
+  CHECK(got.labels == want.labels);
+  CHECK(got.centres == want.centres);
+  CHECK(got.iterations == want.iterations);
+  // Any metric but Euclidean runs Lloyd.
+  CHECK(cairn::kmeans(x, init, {.algorithm = cairn::KMeansAlgorithm::elkan}, cairn::L1{}).algorithm ==
+        cairn::KMeansAlgorithm::lloyd);
+}
+
 TEST_CASE("kmeans results do not depend on the thread count", "[kmeans][threads]") {
   const Matrix x = random_points(31, 5000, 8, 10);
-  const auto algorithm = GENERATE(cairn::KMeansAlgorithm::lloyd, cairn::KMeansAlgorithm::hamerly);
+  const auto algorithm =
+      GENERATE(cairn::KMeansAlgorithm::lloyd, cairn::KMeansAlgorithm::hamerly, cairn::KMeansAlgorithm::elkan);
   const auto one = cairn::kmeans(x, 10, {.restarts = 2, .algorithm = algorithm, .seed = 4, .threads = {1}});
   for (int t : {2, 3, 0}) {
     const auto many = cairn::kmeans(x, 10, {.restarts = 2, .algorithm = algorithm, .seed = 4, .threads = {t}});
@@ -398,7 +449,8 @@ TEST_CASE("kmeans on float data: the float kernel agrees with the double oracle"
   const FloatMatrix xf = x.cast<float>();
   const Matrix back = xf.cast<double>();
   const Matrix init = first_rows_as_centres(back, 5);
-  const auto algorithm = GENERATE(cairn::KMeansAlgorithm::lloyd, cairn::KMeansAlgorithm::hamerly);
+  const auto algorithm =
+      GENERATE(cairn::KMeansAlgorithm::lloyd, cairn::KMeansAlgorithm::hamerly, cairn::KMeansAlgorithm::elkan);
   const auto r = cairn::kmeans(xf, init, {.tolerance = 0.0, .algorithm = algorithm});
   const auto want = oracle(back, init, 300, 0.0);
   CHECK(r.labels == want.labels);

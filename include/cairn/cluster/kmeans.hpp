@@ -32,6 +32,9 @@ enum class KMeansAlgorithm {
   hamerly,  ///< Hamerly (2010): one upper and one lower bound per point skip most distance computations; the same
             ///< labels as lloyd (bounds are kept with a relative safety margin). Needs the triangle inequality:
             ///< used for cairn::Euclidean only, any other metric runs lloyd
+  elkan,    ///< Elkan (2003): one upper and k lower bounds per point (n·k doubles) and the centre-to-centre
+            ///< distances skip distance computations centre by centre; the same labels as lloyd (same margin).
+            ///< cairn::Euclidean only, any other metric runs lloyd. Faster than hamerly for many centres
 };
 
 /// Options of cairn::kmeans. The defaults are scikit-learn's KMeans defaults, except restarts (scikit-learn 1.2: 10).
@@ -131,8 +134,17 @@ decltype(auto) with_kmeans_space(const S& points, const Metric& metric, Body&& b
 }
 
 template <class Metric>
-constexpr bool kmeans_accelerated(KMeansAlgorithm algorithm) {
-  return algorithm == KMeansAlgorithm::hamerly && std::same_as<Metric, Euclidean>;
+constexpr KMeansBounds kmeans_bounds(KMeansAlgorithm algorithm) {
+  if constexpr (!std::same_as<Metric, Euclidean>) return KMeansBounds::none;
+  return algorithm == KMeansAlgorithm::hamerly ? KMeansBounds::hamerly
+         : algorithm == KMeansAlgorithm::elkan ? KMeansBounds::elkan
+                                               : KMeansBounds::none;
+}
+
+constexpr KMeansAlgorithm kmeans_algorithm_of(KMeansBounds bounds) {
+  return bounds == KMeansBounds::hamerly ? KMeansAlgorithm::hamerly
+         : bounds == KMeansBounds::elkan ? KMeansAlgorithm::elkan
+                                         : KMeansAlgorithm::lloyd;
 }
 
 template <class Matrix>
@@ -167,8 +179,9 @@ KMeansCentres checked_centres(std::string_view function, const Eigen::MatrixBase
 /// Fast path: float or double coordinates in contiguous rows (Eigen row-major matrices, maps, packed point ranges)
 /// under cairn::Euclidean — the assignment step by the SIMD kernel chosen for this CPU. Everything else: one metric
 /// call per point–centre pair.
-/// Complexity: O(iterations·n·k·d) for lloyd (hamerly: far fewer distance evaluations on clustered data, plus
-/// O(k²·d) per iteration), k-means++ O(n·k·(2 + ln k)·d); memory O(n + k·d) (hamerly O(n) more).
+/// Complexity: O(iterations·n·k·d) for lloyd (hamerly and elkan: far fewer distance evaluations on clustered data,
+/// plus O(k²·d) per iteration; elkan also O(n·k) bound updates per iteration), k-means++ O(n·k·(2 + ln k)·d);
+/// memory O(n + k·d) (hamerly O(n) more, elkan O(n·k + k²) more).
 /// Deterministic: the same seed gives the same result for any thread count.
 /// Thread safety: reads its inputs only; any number of calls may run at once.
 /// Throws cairn::invalid_input for no points, non-finite coordinates or dimensions that differ, k = 0 or k > n,
@@ -185,7 +198,7 @@ KMeansResult kmeans(const S& points, std::size_t k, const KMeansOptions& options
     detail::check_kmeans_options(function, options, n);
     const double* weights = options.weights.empty() ? nullptr : options.weights.data();
     const int threads = options.threads.count;
-    const bool hamerly = detail::kmeans_accelerated<Metric>(options.algorithm);
+    const detail::KMeansBounds bounds = detail::kmeans_bounds<Metric>(options.algorithm);
     return detail::with_kmeans_space(points, metric, [&](auto& space) {
       const double tolerance = detail::absolute_tolerance(space, options.tolerance);
       KMeansResult best;
@@ -193,7 +206,7 @@ KMeansResult kmeans(const S& points, std::size_t k, const KMeansOptions& options
         Rng rng = Rng::stream(options.seed, r);
         KMeansCentres start = detail::kmeans_plus_plus(space, k, weights, rng, threads);
         detail::KMeansRun run = detail::run_kmeans_iterations(space, std::move(start), weights, options.max_iterations,
-                                                              tolerance, hamerly, threads);
+                                                              tolerance, bounds, threads);
         if (r == 0 || run.inertia < best.inertia) {
           best.labels = std::move(run.labels);
           best.centres = std::move(run.centres);
@@ -203,7 +216,7 @@ KMeansResult kmeans(const S& points, std::size_t k, const KMeansOptions& options
           best.restart = r;
         }
       }
-      best.algorithm = hamerly ? KMeansAlgorithm::hamerly : KMeansAlgorithm::lloyd;
+      best.algorithm = detail::kmeans_algorithm_of(bounds);
       return best;
     });
   }
@@ -224,18 +237,18 @@ KMeansResult kmeans(const S& points, const Eigen::MatrixBase<Matrix>& initial_ce
     KMeansCentres start = detail::checked_centres(function, initial_centres, n, view.dimension());
     detail::check_kmeans_options(function, options, n);
     const double* weights = options.weights.empty() ? nullptr : options.weights.data();
-    const bool hamerly = detail::kmeans_accelerated<Metric>(options.algorithm);
+    const detail::KMeansBounds bounds = detail::kmeans_bounds<Metric>(options.algorithm);
     return detail::with_kmeans_space(points, metric, [&](auto& space) {
       const double tolerance = detail::absolute_tolerance(space, options.tolerance);
       detail::KMeansRun run = detail::run_kmeans_iterations(space, std::move(start), weights, options.max_iterations,
-                                                            tolerance, hamerly, options.threads.count);
+                                                            tolerance, bounds, options.threads.count);
       KMeansResult result;
       result.labels = std::move(run.labels);
       result.centres = std::move(run.centres);
       result.inertia = run.inertia;
       result.iterations = run.iterations;
       result.converged = run.converged;
-      result.algorithm = hamerly ? KMeansAlgorithm::hamerly : KMeansAlgorithm::lloyd;
+      result.algorithm = detail::kmeans_algorithm_of(bounds);
       return result;
     });
   }

@@ -1,5 +1,6 @@
-// The k-means iterations over a point space (kmeans_space.hpp): Lloyd (1982) and Hamerly's bounds (2010,
-// "Making k-means even faster", Algorithm 2), iteration and stopping rules as scikit-learn's KMeans, and the greedy
+// The k-means iterations over a point space (kmeans_space.hpp): Lloyd (1982), Hamerly's bounds (2010, "Making
+// k-means even faster", Algorithm 2) and Elkan's (2003, "Using the triangle inequality to accelerate k-means",
+// Algorithm 1), iteration and stopping rules as scikit-learn's KMeans, and the greedy
 // k-means++ seeding (Arthur & Vassilvitskii 2007, with scikit-learn's 2 + ⌊ln k⌋ local trials).
 #pragma once
 
@@ -51,7 +52,10 @@ double ordered_sum(std::size_t n, std::size_t block, const Term& term, int threa
       [](double a, double b) { return a + b; }, threads);
 }
 
-/// Lloyd or Hamerly iterations from `centres` (k × d; rounded by the space as it loads them). weights: null or n
+/// Which bounds the iterations keep: none (Lloyd), Hamerly's two per point, or Elkan's one upper and k lower.
+enum class KMeansBounds { none, hamerly, elkan };
+
+/// Lloyd, Hamerly or Elkan iterations from `centres` (k × d; rounded by the space as it loads them). weights: null or n
 /// values ≥ 0 with a positive sum. Each iteration assigns every point to its nearest centre (ties to the lower
 /// index), then moves each centre to the weighted mean of its points. Stops when no label changed from the previous
 /// iteration (converged), when the squared centre shifts sum to ≤ tolerance (converged), or after max_iterations
@@ -61,7 +65,10 @@ double ordered_sum(std::size_t n, std::size_t block, const Term& term, int threa
 /// label changes at the next assignment.
 template <class Space>
 KMeansRun run_kmeans_iterations(Space& space, KMeansCentres centres, const double* weights, std::size_t max_iterations,
-                                double tolerance, bool hamerly, int threads) {
+                                double tolerance, KMeansBounds bounds, int threads) {
+  const bool hamerly = bounds == KMeansBounds::hamerly;
+  const bool elkan = bounds == KMeansBounds::elkan;
+  const bool bounded = hamerly || elkan;
   const std::size_t n = space.size();
   const std::size_t d = space.dimension();
   const std::size_t k = static_cast<std::size_t>(centres.rows());
@@ -74,12 +81,14 @@ KMeansRun run_kmeans_iterations(Space& space, KMeansCentres centres, const doubl
   KMeansRun run;
   run.labels.assign(n, noise_label);
   std::vector<double> upper, lower, half_gap, shift;  // Hamerly: u(i), l(i), s(c) / 2 … and the last moves
-  if (hamerly) {
+  std::vector<double> half_centre;                    // Elkan: δ(c, c′) / 2, k × k
+  if (bounded) {
     upper.assign(n, 0.0);
-    lower.assign(n, 0.0);
+    lower.assign(elkan ? n * k : n, 0.0);  // Elkan: l(i, c) at [i·k + c]
     half_gap.assign(k, 0.0);
     shift.assign(k, 0.0);
   }
+  if (elkan) half_centre.assign(k * k, 0.0);
   bool bounds_ready = false;  // Hamerly's bounds describe the points against the loaded centres
   bool shift_pending = false;
   std::size_t farthest_move = 0;  // index of the largest shift
@@ -93,7 +102,7 @@ KMeansRun run_kmeans_iterations(Space& space, KMeansCentres centres, const doubl
   std::vector<std::size_t> changed(blocks);
 
   auto centre_gaps = [&] {
-    if (!hamerly) return;
+    if (!bounded) return;
     for (std::size_t c = 0; c < k; ++c) half_gap[c] = std::numeric_limits<double>::infinity();
     for (std::size_t a = 0; a < k; ++a) {
       for (std::size_t b = a + 1; b < k; ++b) {
@@ -104,9 +113,76 @@ KMeansRun run_kmeans_iterations(Space& space, KMeansCentres centres, const doubl
           sum += t * t;
         }
         const double half = 0.5 * std::sqrt(sum);
+        if (elkan) half_centre[a * k + b] = half_centre[b * k + a] = half;
         half_gap[a] = std::min(half_gap[a], half);
         half_gap[b] = std::min(half_gap[b], half);
       }
+    }
+  };
+
+  // Elkan's assignment of points i0 … i1−1 (labels to label[0 …]): the point's upper bound u and its lower bounds
+  // l(i, c) follow the centres' shifts; a centre c is skipped when u < max(l(i, c), δ(a, c)/2) (a the best so far),
+  // all of them when u < s(a); otherwise u is made exact once, and c measured (l(i, c) exact) if the test still
+  // fails. The bounds are tested with the space's relative margin, and a point whose measured best is not ahead of
+  // its measured second by that margin is scanned against every centre by the kernel, as Lloyd's: so the labels are
+  // Lloyd's, bit for bit. The first assignment scans every point (all bounds exact).
+  auto elkan_block = [&](std::size_t i0, std::size_t i1, cluster_label* label) {
+    const auto full_scan = [&](std::size_t first, std::size_t count, cluster_label* out) {
+      double* l = lower.data() + first * k;
+      space.squared_distances(nullptr, first, count, l);
+      for (std::size_t r = 0; r < count; ++r) {
+        double* row = l + r * k;
+        double best = 0.0, second = 0.0;
+        least_two(row, k, out[r], best, second);
+        for (std::size_t c = 0; c < k; ++c) row[c] = std::sqrt(row[c]);
+        upper[first + r] = row[out[r]];
+      }
+    };
+    if (!bounds_ready) {
+      full_scan(i0, i1 - i0, label);
+      return;
+    }
+    for (std::size_t i = i0; i < i1; ++i) {
+      cluster_label a = run.labels[i];
+      double* l = lower.data() + i * k;
+      double u = upper[i];
+      if (shift_pending) {
+        u += shift[a];
+        for (std::size_t c = 0; c < k; ++c) l[c] -= shift[c];
+      }
+      label[i - i0] = a;
+      if (u < half_gap[a] * keep) {
+        upper[i] = u;
+        continue;
+      }
+      bool exact = false;
+      double second = std::numeric_limits<double>::infinity();  // the least measured distance but the best
+      for (std::size_t c = 0; c < k; ++c) {
+        if (c == a) continue;
+        const double z = std::max(l[c], half_centre[a * k + c]) * keep;
+        if (u < z) continue;
+        if (!exact) {
+          u = space.distance(i, a);
+          l[a] = u;
+          exact = true;
+          if (u < z) continue;
+        }
+        const double v = space.distance(i, c);
+        l[c] = v;
+        if (v < u) {
+          second = std::min(second, u);
+          a = c;
+          u = v;
+        } else {
+          second = std::min(second, v);
+        }
+      }
+      if (exact && !(u < second * keep)) {
+        full_scan(i, 1, label + (i - i0));  // a near tie: the kernel decides, as in Lloyd's
+        continue;
+      }
+      label[i - i0] = a;
+      upper[i] = u;
     }
   };
 
@@ -126,8 +202,10 @@ KMeansRun run_kmeans_iterations(Space& space, KMeansCentres centres, const doubl
           const std::size_t* candidate_index = nullptr;
           const cluster_label* candidate_label = label;
           std::size_t candidates = m;
-          if (!hamerly) {
+          if (!bounded) {
             space.nearest(nullptr, i0, m, label, nullptr, nullptr);
+          } else if (elkan) {
+            elkan_block(i0, i1, label);
           } else if (!bounds_ready) {
             space.nearest(nullptr, i0, m, label, upper.data() + i0, lower.data() + i0);
           } else {
@@ -206,7 +284,7 @@ KMeansRun run_kmeans_iterations(Space& space, KMeansCentres centres, const doubl
           changed[b] = moved;
         },
         threads);
-    if (hamerly) {
+    if (bounded) {
       bounds_ready = true;
       shift_pending = false;
     }
@@ -280,7 +358,7 @@ KMeansRun run_kmeans_iterations(Space& space, KMeansCentres centres, const doubl
         sum += t * t;
       }
       total += sum;
-      if (hamerly) {
+      if (bounded) {
         // Bounds grow by the shift, rounded up so that they stay bounds.
         const double s = std::sqrt(sum) * (1.0 + 4.0 * std::numeric_limits<double>::epsilon());
         shift[c] = s;
@@ -294,7 +372,7 @@ KMeansRun run_kmeans_iterations(Space& space, KMeansCentres centres, const doubl
       }
     }
     centres = std::move(moved);
-    shift_pending = hamerly;
+    shift_pending = bounded;
     return total;
   };
 
