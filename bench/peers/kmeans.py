@@ -83,7 +83,7 @@ def main():
         out = subprocess.run([args.bench, "--benchmark_filter=double", f"--benchmark_repetitions={args.repeats}",
                               "--benchmark_format=json"], env=env, check=True, capture_output=True, text=True)
         report = json.loads(out.stdout)
-        for algorithm in ("lloyd", "hamerly"):
+        for algorithm in ("lloyd", "hamerly", "elkan"):
             labels = np.loadtxt(os.path.join(folder, f"cairn_{algorithm}_labels.csv"), dtype=np.int64)
             summary = np.loadtxt(os.path.join(folder, f"cairn_{algorithm}_summary.csv"), delimiter=",", skiprows=1)
             for threads in (1, 2):

@@ -9,7 +9,8 @@ and ward, runs `cairn agglomerative` on the same file (its JSON "seconds" is the
 the CSV; 1 and 2 threads), and compares the dendrograms: the merges (a, b, size) must be identical, and the
 heights are compared bit for bit (the largest relative difference is printed). With --bench, also runs the
 benchmark binary on the same file (its linkage_peer cases: CPU time of the whole process, every thread, and wall
-time) and compares its dendrograms too; SciPy's process CPU time is measured alongside its wall time. On a loaded
+time; the least of --repeats repetitions, as for SciPy) and compares its dendrograms too; SciPy's process CPU time is
+measured alongside its wall time. On a loaded
 machine quote the CPU-time ratios, with the script pinned (taskset -c 1) for the one-thread figure.
 """
 import argparse
@@ -87,13 +88,21 @@ def main():
               f"{equal:>6}/{len(z):<6} {rel:>12.2e}")
     if args.bench:
         out = subprocess.run([args.bench, "--benchmark_filter=linkage_peer", "--benchmark_format=json",
-                              "--benchmark_min_time=1"], check=True, capture_output=True, text=True,
-                             env=dict(os.environ, CAIRN_PEER_DIR=args.work))
-        print("\nCPU time (the benchmark binary on the same file; SciPy's process CPU time):")
+                              "--benchmark_min_time=0.5", f"--benchmark_repetitions={args.repeats}"],
+                             check=True, capture_output=True, text=True, env=dict(os.environ, CAIRN_PEER_DIR=args.work))
+        print(f"\nCPU time (the benchmark binary on the same file, least of {args.repeats} repetitions; SciPy's process "
+              f"CPU time, least of {args.repeats} runs):")
         print(f"{'linkage':9} {'threads':>7} {'scipy cpu s':>11} {'cairn cpu s':>11} {'cairn wall s':>12} "
               f"{'x (cpu)':>8} {'merges':>9} {'heights equal':>13} {'max rel diff':>12}")
         methods = ["single", "complete", "average", "ward"]
+        least = {}  # run name -> the repetition with the least CPU time
         for b in json.loads(out.stdout)["benchmarks"]:
+            if b.get("run_type", "iteration") != "iteration":
+                continue
+            name = b.get("run_name", b["name"])
+            if name not in least or b["cpu_time"] < least[name]["cpu_time"]:
+                least[name] = b
+        for b in least.values():
             method = methods[int(b["name"].split("linkage:")[1].split("/")[0])]
             threads = b["name"].split("threads:")[1].split("/")[0]
             scale = {"ms": 1e-3, "us": 1e-6, "ns": 1e-9, "s": 1.0}[b["time_unit"]]

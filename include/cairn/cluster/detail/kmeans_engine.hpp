@@ -81,14 +81,18 @@ KMeansRun run_kmeans_iterations(Space& space, KMeansCentres centres, const doubl
   KMeansRun run;
   run.labels.assign(n, noise_label);
   std::vector<double> upper, lower, half_gap, shift;  // Hamerly: u(i), l(i), s(c) / 2 … and the last moves
-  std::vector<double> half_centre;                    // Elkan: δ(c, c′) / 2, k × k
+  std::vector<double> half_centre, drift, drift_up;  // Elkan: δ(c, c′) / 2 (k × k), and each centre's summed shifts
   if (bounded) {
     upper.assign(n, 0.0);
     lower.assign(elkan ? n * k : n, 0.0);  // Elkan: l(i, c) at [i·k + c]
     half_gap.assign(k, 0.0);
     shift.assign(k, 0.0);
   }
-  if (elkan) half_centre.assign(k * k, 0.0);
+  if (elkan) {
+    half_centre.assign(k * k, 0.0);
+    drift.assign(k, 0.0);
+    drift_up.assign(k, 0.0);
+  }
   bool bounds_ready = false;  // Hamerly's bounds describe the points against the loaded centres
   bool shift_pending = false;
   std::size_t farthest_move = 0;  // index of the largest shift
@@ -120,12 +124,16 @@ KMeansRun run_kmeans_iterations(Space& space, KMeansCentres centres, const doubl
     }
   };
 
-  // Elkan's assignment of points i0 … i1−1 (labels to label[0 …]): the point's upper bound u and its lower bounds
-  // l(i, c) follow the centres' shifts; a centre c is skipped when u < max(l(i, c), δ(a, c)/2) (a the best so far),
-  // all of them when u < s(a); otherwise u is made exact once, and c measured (l(i, c) exact) if the test still
-  // fails. The bounds are tested with the space's relative margin, and a point whose measured best is not ahead of
-  // its measured second by that margin is scanned against every centre by the kernel, as Lloyd's: so the labels are
-  // Lloyd's, bit for bit. The first assignment scans every point (all bounds exact).
+  // Elkan's assignment of points i0 … i1−1 (labels to label[0 …]). Point i keeps an upper bound u on the distance
+  // to its centre a and lower bounds l(i, c) on the distances to every centre, stored as l(i, c) + drift(c) (drift:
+  // the sum of c's shifts so far, rounded up), so that a centre's move costs O(1), not O(n), and a point settled by
+  // u < s(a) never reads its k bounds. Otherwise the centres c with u ≥ max(l(i, c), δ(a, c)/2) are candidates; u
+  // is then made exact, the candidates filtered again, and the rest measured (or, when more than a quarter of the
+  // centres remain, the point is scanned against every centre by the kernel). The tests use the space's relative
+  // margin, and a point whose measured best is not ahead of its measured second by that margin is scanned by the
+  // kernel, as Lloyd's: so the labels are Lloyd's, bit for bit. The first assignment scans every point.
+  constexpr double round_down = 1.0 - 4.0 * std::numeric_limits<double>::epsilon();
+  constexpr double round_up = 1.0 + 4.0 * std::numeric_limits<double>::epsilon();
   auto elkan_block = [&](std::size_t i0, std::size_t i1, cluster_label* label) {
     const auto full_scan = [&](std::size_t first, std::size_t count, cluster_label* out) {
       double* l = lower.data() + first * k;
@@ -134,61 +142,89 @@ KMeansRun run_kmeans_iterations(Space& space, KMeansCentres centres, const doubl
         double* row = l + r * k;
         double best = 0.0, second = 0.0;
         least_two(row, k, out[r], best, second);
-        for (std::size_t c = 0; c < k; ++c) row[c] = std::sqrt(row[c]);
-        upper[first + r] = row[out[r]];
+        upper[first + r] = std::sqrt(best);
+        for (std::size_t c = 0; c < k; ++c) row[c] = std::sqrt(row[c]) + drift[c];
       }
     };
     if (!bounds_ready) {
       full_scan(i0, i1 - i0, label);
       return;
     }
+    std::vector<cluster_label> candidate(k);
+    constexpr std::size_t ahead = 8;  // points whose bounds and coordinates are prefetched
     for (std::size_t i = i0; i < i1; ++i) {
-      cluster_label a = run.labels[i];
-      double* l = lower.data() + i * k;
-      double u = upper[i];
-      if (shift_pending) {
-        u += shift[a];
-        for (std::size_t c = 0; c < k; ++c) l[c] -= shift[c];
+      if (i + ahead < i1) {
+        const char* next = reinterpret_cast<const char*>(lower.data() + (i + ahead) * k);
+        for (std::size_t b = 0; b < k * sizeof(double); b += 64) __builtin_prefetch(next + b);
+        space.prefetch(i + ahead);
       }
+      const cluster_label a = run.labels[i];
+      double u = upper[i];
+      if (shift_pending) u += shift[a];
       label[i - i0] = a;
-      if (u < half_gap[a] * keep) {
-        upper[i] = u;
+      upper[i] = u;
+      if (u < half_gap[a] * keep) continue;
+      double* l = lower.data() + i * k;
+      const double* half = half_centre.data() + a * k;
+      const double* lift = drift_up.data();
+      const auto excluded = [&](std::size_t c, double bound) {
+        return bound < std::max(l[c] * round_down - lift[c], half[c]) * keep;
+      };
+      // First only whether any centre but a is a candidate: a loop without stores, which the compiler vectorises.
+      std::size_t hits = 0;
+      for (std::size_t c = 0; c < k; ++c) hits += static_cast<std::size_t>(!excluded(c, u));
+      if (hits == static_cast<std::size_t>(!excluded(a, u))) continue;
+      std::size_t q = 0;
+      for (std::size_t c = 0; c < k; ++c) {
+        candidate[q] = c;
+        q += static_cast<std::size_t>(c != a && !excluded(c, u));
+      }
+      if (q == 0) continue;
+      u = space.distance(i, a);
+      l[a] = u + drift[a];
+      upper[i] = u;
+      std::size_t q2 = 0;
+      for (std::size_t t = 0; t < q; ++t) {
+        candidate[q2] = candidate[t];
+        q2 += static_cast<std::size_t>(!excluded(candidate[t], u));
+      }
+      if (q2 == 0) continue;
+      if (4 * q2 > k) {
+        full_scan(i, 1, label + (i - i0));
         continue;
       }
-      bool exact = false;
-      double second = std::numeric_limits<double>::infinity();  // the least measured distance but the best
-      for (std::size_t c = 0; c < k; ++c) {
-        if (c == a) continue;
-        const double z = std::max(l[c], half_centre[a * k + c]) * keep;
-        if (u < z) continue;
-        if (!exact) {
-          u = space.distance(i, a);
-          l[a] = u;
-          exact = true;
-          if (u < z) continue;
-        }
+      double best = u, second = std::numeric_limits<double>::infinity();
+      cluster_label b = a;
+      for (std::size_t t = 0; t < q2; ++t) {
+        const cluster_label c = candidate[t];
         const double v = space.distance(i, c);
-        l[c] = v;
-        if (v < u) {
-          second = std::min(second, u);
-          a = c;
-          u = v;
+        l[c] = v + drift[c];
+        if (v < best) {
+          second = best;
+          best = v;
+          b = c;
         } else {
           second = std::min(second, v);
         }
       }
-      if (exact && !(u < second * keep)) {
+      if (!(best < second * keep)) {
         full_scan(i, 1, label + (i - i0));  // a near tie: the kernel decides, as in Lloyd's
         continue;
       }
-      label[i - i0] = a;
-      upper[i] = u;
+      label[i - i0] = b;
+      upper[i] = best;
     }
   };
 
   // One assignment of every point to the loaded centres; with `update`, each block's weighted sums per cluster.
   auto assign = [&](bool update) {
     centre_gaps();
+    if (elkan && shift_pending) {
+      for (std::size_t c = 0; c < k; ++c) {
+        drift[c] += shift[c];
+        drift_up[c] = drift[c] * round_up;
+      }
+    }
     parallel_for(
         blocks,
         [&](std::size_t b) {
