@@ -1,5 +1,6 @@
-// The k-means iterations over a point space (kmeans_space.hpp): Lloyd (1982) and Hamerly's bounds (2010,
-// "Making k-means even faster", Algorithm 2), iteration and stopping rules as scikit-learn's KMeans, and the greedy
+// The k-means iterations over a point space (kmeans_space.hpp): Lloyd (1982), Hamerly's bounds (2010, "Making
+// k-means even faster", Algorithm 2) and Elkan's (2003, "Using the triangle inequality to accelerate k-means",
+// Algorithm 1), iteration and stopping rules as scikit-learn's KMeans, and the greedy
 // k-means++ seeding (Arthur & Vassilvitskii 2007, with scikit-learn's 2 + ⌊ln k⌋ local trials).
 #pragma once
 
@@ -51,7 +52,10 @@ double ordered_sum(std::size_t n, std::size_t block, const Term& term, int threa
       [](double a, double b) { return a + b; }, threads);
 }
 
-/// Lloyd or Hamerly iterations from `centres` (k × d; rounded by the space as it loads them). weights: null or n
+/// Which bounds the iterations keep: none (Lloyd), Hamerly's two per point, or Elkan's one upper and k lower.
+enum class KMeansBounds { none, hamerly, elkan };
+
+/// Lloyd, Hamerly or Elkan iterations from `centres` (k × d; rounded by the space as it loads them). weights: null or n
 /// values ≥ 0 with a positive sum. Each iteration assigns every point to its nearest centre (ties to the lower
 /// index), then moves each centre to the weighted mean of its points. Stops when no label changed from the previous
 /// iteration (converged), when the squared centre shifts sum to ≤ tolerance (converged), or after max_iterations
@@ -61,7 +65,10 @@ double ordered_sum(std::size_t n, std::size_t block, const Term& term, int threa
 /// label changes at the next assignment.
 template <class Space>
 KMeansRun run_kmeans_iterations(Space& space, KMeansCentres centres, const double* weights, std::size_t max_iterations,
-                                double tolerance, bool hamerly, int threads) {
+                                double tolerance, KMeansBounds bounds, int threads) {
+  const bool hamerly = bounds == KMeansBounds::hamerly;
+  const bool elkan = bounds == KMeansBounds::elkan;
+  const bool bounded = hamerly || elkan;
   const std::size_t n = space.size();
   const std::size_t d = space.dimension();
   const std::size_t k = static_cast<std::size_t>(centres.rows());
@@ -74,11 +81,17 @@ KMeansRun run_kmeans_iterations(Space& space, KMeansCentres centres, const doubl
   KMeansRun run;
   run.labels.assign(n, noise_label);
   std::vector<double> upper, lower, half_gap, shift;  // Hamerly: u(i), l(i), s(c) / 2 … and the last moves
-  if (hamerly) {
+  std::vector<double> half_centre, drift, drift_up;  // Elkan: δ(c, c′) / 2 (k × k), and each centre's summed shifts
+  if (bounded) {
     upper.assign(n, 0.0);
-    lower.assign(n, 0.0);
+    lower.assign(elkan ? n * k : n, 0.0);  // Elkan: l(i, c) at [i·k + c]
     half_gap.assign(k, 0.0);
     shift.assign(k, 0.0);
+  }
+  if (elkan) {
+    half_centre.assign(k * k, 0.0);
+    drift.assign(k, 0.0);
+    drift_up.assign(k, 0.0);
   }
   bool bounds_ready = false;  // Hamerly's bounds describe the points against the loaded centres
   bool shift_pending = false;
@@ -93,7 +106,7 @@ KMeansRun run_kmeans_iterations(Space& space, KMeansCentres centres, const doubl
   std::vector<std::size_t> changed(blocks);
 
   auto centre_gaps = [&] {
-    if (!hamerly) return;
+    if (!bounded) return;
     for (std::size_t c = 0; c < k; ++c) half_gap[c] = std::numeric_limits<double>::infinity();
     for (std::size_t a = 0; a < k; ++a) {
       for (std::size_t b = a + 1; b < k; ++b) {
@@ -104,15 +117,114 @@ KMeansRun run_kmeans_iterations(Space& space, KMeansCentres centres, const doubl
           sum += t * t;
         }
         const double half = 0.5 * std::sqrt(sum);
+        if (elkan) half_centre[a * k + b] = half_centre[b * k + a] = half;
         half_gap[a] = std::min(half_gap[a], half);
         half_gap[b] = std::min(half_gap[b], half);
       }
     }
   };
 
+  // Elkan's assignment of points i0 … i1−1 (labels to label[0 …]). Point i keeps an upper bound u on the distance
+  // to its centre a and lower bounds l(i, c) on the distances to every centre, stored as l(i, c) + drift(c) (drift:
+  // the sum of c's shifts so far, rounded up), so that a centre's move costs O(1), not O(n), and a point settled by
+  // u < s(a) never reads its k bounds. Otherwise the centres c with u ≥ max(l(i, c), δ(a, c)/2) are candidates; u
+  // is then made exact, the candidates filtered again, and the rest measured (or, when more than a quarter of the
+  // centres remain, the point is scanned against every centre by the kernel). The tests use the space's relative
+  // margin, and a point whose measured best is not ahead of its measured second by that margin is scanned by the
+  // kernel, as Lloyd's: so the labels are Lloyd's, bit for bit. The first assignment scans every point.
+  constexpr double round_down = 1.0 - 4.0 * std::numeric_limits<double>::epsilon();
+  constexpr double round_up = 1.0 + 4.0 * std::numeric_limits<double>::epsilon();
+  auto elkan_block = [&](std::size_t i0, std::size_t i1, cluster_label* label) {
+    const auto full_scan = [&](std::size_t first, std::size_t count, cluster_label* out) {
+      double* l = lower.data() + first * k;
+      space.squared_distances(nullptr, first, count, l);
+      for (std::size_t r = 0; r < count; ++r) {
+        double* row = l + r * k;
+        double best = 0.0, second = 0.0;
+        least_two(row, k, out[r], best, second);
+        upper[first + r] = std::sqrt(best);
+        for (std::size_t c = 0; c < k; ++c) row[c] = std::sqrt(row[c]) + drift[c];
+      }
+    };
+    if (!bounds_ready) {
+      full_scan(i0, i1 - i0, label);
+      return;
+    }
+    std::vector<cluster_label> candidate(k);
+    constexpr std::size_t ahead = 8;  // points whose bounds and coordinates are prefetched
+    for (std::size_t i = i0; i < i1; ++i) {
+      if (i + ahead < i1) {
+        const char* next = reinterpret_cast<const char*>(lower.data() + (i + ahead) * k);
+        for (std::size_t b = 0; b < k * sizeof(double); b += 64) __builtin_prefetch(next + b);
+        space.prefetch(i + ahead);
+      }
+      const cluster_label a = run.labels[i];
+      double u = upper[i];
+      if (shift_pending) u += shift[a];
+      label[i - i0] = a;
+      upper[i] = u;
+      if (u < half_gap[a] * keep) continue;
+      double* l = lower.data() + i * k;
+      const double* half = half_centre.data() + a * k;
+      const double* lift = drift_up.data();
+      const auto excluded = [&](std::size_t c, double bound) {
+        return bound < std::max(l[c] * round_down - lift[c], half[c]) * keep;
+      };
+      // First only whether any centre but a is a candidate: a loop without stores, which the compiler vectorises.
+      std::size_t hits = 0;
+      for (std::size_t c = 0; c < k; ++c) hits += static_cast<std::size_t>(!excluded(c, u));
+      if (hits == static_cast<std::size_t>(!excluded(a, u))) continue;
+      std::size_t q = 0;
+      for (std::size_t c = 0; c < k; ++c) {
+        candidate[q] = c;
+        q += static_cast<std::size_t>(c != a && !excluded(c, u));
+      }
+      if (q == 0) continue;
+      u = space.distance(i, a);
+      l[a] = u + drift[a];
+      upper[i] = u;
+      std::size_t q2 = 0;
+      for (std::size_t t = 0; t < q; ++t) {
+        candidate[q2] = candidate[t];
+        q2 += static_cast<std::size_t>(!excluded(candidate[t], u));
+      }
+      if (q2 == 0) continue;
+      if (4 * q2 > k) {
+        full_scan(i, 1, label + (i - i0));
+        continue;
+      }
+      double best = u, second = std::numeric_limits<double>::infinity();
+      cluster_label b = a;
+      for (std::size_t t = 0; t < q2; ++t) {
+        const cluster_label c = candidate[t];
+        const double v = space.distance(i, c);
+        l[c] = v + drift[c];
+        if (v < best) {
+          second = best;
+          best = v;
+          b = c;
+        } else {
+          second = std::min(second, v);
+        }
+      }
+      if (!(best < second * keep)) {
+        full_scan(i, 1, label + (i - i0));  // a near tie: the kernel decides, as in Lloyd's
+        continue;
+      }
+      label[i - i0] = b;
+      upper[i] = best;
+    }
+  };
+
   // One assignment of every point to the loaded centres; with `update`, each block's weighted sums per cluster.
   auto assign = [&](bool update) {
     centre_gaps();
+    if (elkan && shift_pending) {
+      for (std::size_t c = 0; c < k; ++c) {
+        drift[c] += shift[c];
+        drift_up[c] = drift[c] * round_up;
+      }
+    }
     parallel_for(
         blocks,
         [&](std::size_t b) {
@@ -126,8 +238,10 @@ KMeansRun run_kmeans_iterations(Space& space, KMeansCentres centres, const doubl
           const std::size_t* candidate_index = nullptr;
           const cluster_label* candidate_label = label;
           std::size_t candidates = m;
-          if (!hamerly) {
+          if (!bounded) {
             space.nearest(nullptr, i0, m, label, nullptr, nullptr);
+          } else if (elkan) {
+            elkan_block(i0, i1, label);
           } else if (!bounds_ready) {
             space.nearest(nullptr, i0, m, label, upper.data() + i0, lower.data() + i0);
           } else {
@@ -206,7 +320,7 @@ KMeansRun run_kmeans_iterations(Space& space, KMeansCentres centres, const doubl
           changed[b] = moved;
         },
         threads);
-    if (hamerly) {
+    if (bounded) {
       bounds_ready = true;
       shift_pending = false;
     }
@@ -280,7 +394,7 @@ KMeansRun run_kmeans_iterations(Space& space, KMeansCentres centres, const doubl
         sum += t * t;
       }
       total += sum;
-      if (hamerly) {
+      if (bounded) {
         // Bounds grow by the shift, rounded up so that they stay bounds.
         const double s = std::sqrt(sum) * (1.0 + 4.0 * std::numeric_limits<double>::epsilon());
         shift[c] = s;
@@ -294,7 +408,7 @@ KMeansRun run_kmeans_iterations(Space& space, KMeansCentres centres, const doubl
       }
     }
     centres = std::move(moved);
-    shift_pending = hamerly;
+    shift_pending = bounded;
     return total;
   };
 
