@@ -184,3 +184,37 @@ TEST_CASE("delong, delong_ci and delong_test match pROC 1.18.0", "[roc][delong][
     CHECK(test.p_value == Approx(e.at("test_p")).epsilon(1e-10));
   }
 }
+
+TEST_CASE("hanley_mcneil_se: unequal class sizes, Q1 with the positives and Q2 with the negatives",
+          "[roc][hanley-mcneil]") {
+  // Hanley & McNeil (1982), eq. 2: SE² = [A(1 − A) + (n_A − 1)(Q1 − A²) + (n_N − 1)(Q2 − A²)] / (n_A n_N), with
+  // Q1 = A/(2 − A) (two abnormal cases against one normal) and Q2 = 2A²/(1 + A) (one abnormal against two normals);
+  // n_A counts the abnormal (positive) cases. By hand for A = 0.8, n_A = 10, n_N = 40: Q1 = 2/3, Q2 = 32/45,
+  // SE² = (0.16 + 9 · (2/3 − 0.64) + 39 · (32/45 − 0.64)) / 400 = 0.00793333…, SE = 0.0890693…
+  CHECK(cairn::hanley_mcneil_se(0.8, 10, 40) ==
+        Approx(std::sqrt((0.16 + 9.0 * (2.0 / 3.0 - 0.64) + 39.0 * (32.0 / 45.0 - 0.64)) / 400.0)).epsilon(1e-14));
+  CHECK(cairn::hanley_mcneil_se(0.8, 10, 40) == Approx(0.0890693).margin(1e-7));
+  // The classes are not interchangeable: 40 positives and 10 negatives give a smaller SE.
+  CHECK(cairn::hanley_mcneil_se(0.8, 40, 10) ==
+        Approx(std::sqrt((0.16 + 39.0 * (2.0 / 3.0 - 0.64) + 9.0 * (32.0 / 45.0 - 0.64)) / 400.0)).epsilon(1e-14));
+  CHECK(cairn::hanley_mcneil_se(0.8, 40, 10) == Approx(0.0678233).margin(1e-7));
+  // One positive, many negatives: only the Q2 term remains besides A(1 − A).
+  const double a = 0.6;
+  CHECK(cairn::hanley_mcneil_se(a, 1, 7) ==
+        Approx(std::sqrt((a * (1 - a) + 6 * (2 * a * a / (1 + a) - a * a)) / 7.0)).epsilon(1e-14));
+
+  // From scores: 3 positives, 5 negatives; the positives beat 5, 4 and 2 negatives: A = 11/15.
+  const std::vector<double> scores{0.9, 0.8, 0.6, 0.5, 0.4, 0.3, 0.2, 0.1};
+  const std::vector<int> labels{1, 0, 1, 0, 0, 1, 0, 0};
+  const double auc = 11.0 / 15.0;
+  REQUIRE(cairn::auc(scores, labels) == Approx(auc).epsilon(1e-15));
+  const double q1 = auc / (2 - auc);
+  const double q2 = 2 * auc * auc / (1 + auc);
+  const double se = std::sqrt((auc * (1 - auc) + 2 * (q1 - auc * auc) + 4 * (q2 - auc * auc)) / 15.0);
+  CHECK(cairn::hanley_mcneil_se(scores, labels) == Approx(se).epsilon(1e-14));
+  const auto ci = cairn::hanley_mcneil_ci(scores, labels, {.level = 0.5});
+  CHECK(ci.standard_error == Approx(se).epsilon(1e-14));
+  const double z50 = 0.6744897501960817;  // Φ⁻¹(0.75)
+  CHECK(ci.lower == Approx(auc - z50 * se).epsilon(1e-13));
+  CHECK(ci.upper == Approx(auc + z50 * se).epsilon(1e-13));
+}
