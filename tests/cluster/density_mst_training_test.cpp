@@ -254,7 +254,10 @@ TEST_CASE("train_density_mst searches L up to +inf and keeps the parameters insi
   CHECK((p.K1 >= 0.0 && p.K1 <= 0.5 && p.K2 >= 0.0 && p.K2 <= 0.5));
   CHECK((p.min_members >= 2.0 && p.min_members <= 4.0));
   // L is searched as ℓ/L in [0, inverse_length_max], ℓ the mean edge length of the training trees (computed
-  // here from the trees): no L below ℓ / 1 can come out, and L = +inf can.
+  // here from the trees): no L below ℓ / 1 can come out, and L = +inf can. The search above ends at L = +inf on
+  // these separable scenes, where "L >= ℓ" holds whatever ℓ is; so the bound is tested with a start point below
+  // it and a single evaluation: the start point is moved into the box, L1 = 0.5ℓ onto the bound ℓ, while
+  // L2 = 3ℓ, inside the box, comes back unchanged.
   double edge_sum = 0.0;
   std::size_t edges = 0;
   for (const auto& tree : training.trees()) {
@@ -265,8 +268,24 @@ TEST_CASE("train_density_mst searches L up to +inf and keeps the parameters insi
     }
   }
   const double mean_edge = edge_sum / static_cast<double>(edges);
-  CHECK(p.L1 >= mean_edge * (1.0 - 1e-12));
-  CHECK(p.L2 >= mean_edge * (1.0 - 1e-12));
+  CHECK((std::isinf(p.L1) || p.L1 >= mean_edge * (1.0 - 1e-12)));
+  CHECK((std::isinf(p.L2) || p.L2 >= mean_edge * (1.0 - 1e-12)));
+  {
+    auto below = options;
+    below.max_evaluations = 1;
+    cairn::DensityMstParameters start;
+    start.C1 = start.C2 = 1.5;
+    start.K1 = start.K2 = 0.25;
+    start.min_members = 3.0;
+    start.L1 = 0.5 * mean_edge;
+    start.L2 = 3.0 * mean_edge;
+    below.initial = start;
+    const auto r = cairn::train_density_mst(training, below);
+    CHECK(r.evaluations == 1);
+    CHECK(r.parameters.L1 == Approx(mean_edge).epsilon(1e-12));
+    CHECK(r.parameters.L2 == Approx(3.0 * mean_edge).epsilon(1e-12));
+    CHECK(r.training_error == cairn::evaluate_density_mst_parameters(training, r.parameters).mean_count_error);
+  }
 
   SECTION("explicit length bounds: L >= length_scale / inverse_length_max") {
     auto bounded = options;
@@ -312,6 +331,36 @@ TEST_CASE("train_density_mst searches L up to +inf and keeps the parameters insi
     CHECK(r.parameters.min_members == Approx(2.0));
     CHECK(r.training_error == cairn::evaluate_density_mst_parameters(training, r.parameters).mean_count_error);
   }
+}
+
+TEST_CASE("the search map: L = ℓ/(z·inverse_length_max), min_members log-uniform, C and K linear", "[train]") {
+  cairn::detail::DensityMstParameterMap map{-1.0, 8.0, 0.0,  2.0, 0.5,
+                                            3.0,  2.0, 32.0, 2,   cairn::DensityKind::sum_inverse};
+  CHECK(std::isinf(map.length(0.0)));       // z = 0: no hard cut
+  CHECK(map.length(1.0) == 6.0);            // the smallest L: ℓ / inverse_length_max = 3 / 0.5
+  CHECK(map.length(0.25) == Approx(24.0));  // 3 / (0.25 · 0.5)
+  CHECK(map.length_coordinate(24.0) == Approx(0.25));
+  CHECK(map.length_coordinate(1.0) == 1.0);  // below the smallest L: onto the bound
+  CHECK(map.length_coordinate(cairn::DensityMstParameters::no_limit) == 0.0);
+  CHECK(map.members(0.0) == 2.0);
+  CHECK(map.members(1.0) == Approx(32.0));
+  CHECK(map.members(0.5) == Approx(8.0));  // √(2 · 32)
+  CHECK(map.members_coordinate(8.0) == Approx(0.5));
+  CHECK(map.members_coordinate(1.0) == 0.0);
+  const std::vector<double> z{0.5, 0.25, 0.5, 1.0, 0.0, 0.0, 0.5};
+  const auto p = map.parameters(z);
+  CHECK(p.C1 == Approx(3.5));  // −1 + 9 · 0.5
+  CHECK(p.K1 == Approx(0.5));
+  CHECK(p.L1 == Approx(12.0));
+  CHECK(p.C2 == Approx(8.0));
+  CHECK(p.K2 == Approx(0.0));
+  CHECK(std::isinf(p.L2));
+  CHECK(p.min_members == Approx(8.0));
+  CHECK(p.passes == 2);
+  CHECK(p.density == cairn::DensityKind::sum_inverse);
+  const auto back = map.coordinates(p);
+  REQUIRE(back.size() == z.size());
+  for (std::size_t k = 0; k < z.size(); ++k) CHECK(back[k] == Approx(z[k]).margin(1e-12));
 }
 
 TEST_CASE("train_density_mst terminates on degenerate scenes: one point, all points equal", "[train]") {

@@ -105,8 +105,8 @@ TEST_CASE("Rng(seed): the first outputs of xoshiro256** seeded by splitmix64", "
   }
   cairn::Rng defaulted;
   CHECK(defaulted() == 0x99ec5f36cb75f2b4ULL);  // the default seed is 0
-  static_assert(cairn::Rng::min() == 0);
-  static_assert(cairn::Rng::max() == 0xffffffffffffffffULL);
+  CHECK(cairn::Rng::min() == 0);  // run-time checks, so that a wrong value fails a test rather than the build
+  CHECK(cairn::Rng::max() == 0xffffffffffffffffULL);
   std::uint64_t state = 0;
   cairn::splitmix64(state);
   CHECK(cairn::splitmix64(state) == 0x6e789e6aa1b965f4ULL);  // the reference splitmix64.c, second output
@@ -131,8 +131,8 @@ TEST_CASE("Rng::stream(seed, k): the first outputs of a few streams", "[core][ra
     auto rng = cairn::Rng::stream(c.seed, c.stream);
     for (const std::uint64_t expected : c.first) CHECK(rng() == expected);
   }
-  constexpr std::uint64_t at_compile_time = cairn::Rng::stream(42, 7)();
-  static_assert(at_compile_time == 0xce2f76edccc50889ULL);
+  constexpr std::uint64_t at_compile_time = cairn::Rng::stream(42, 7)();  // constexpr, compared at run time
+  CHECK(at_compile_time == 0xce2f76edccc50889ULL);
 }
 
 TEST_CASE("uniform01, uniform_index, standard_normal and shuffle: known answers", "[core][random]") {
