@@ -117,6 +117,23 @@ TEST_CASE("predict on the hand-computed 1-D set", "[density_mst][predict]") {
     clusterer.re_prune(q);
     CHECK(clusterer.predict(std::array<double, 1>{100.0}).new_cluster);
   }
+  SECTION("a size threshold of exactly 1: a single point is enough (s = 1 >= 1), and 1.5 is not") {
+    auto q = line_parameters;
+    q.K2 = -1000;  // μ_D − 1000·σ_D < 0, so the threshold is max(min_members, …) = min_members
+    q.min_members = 1;
+    clusterer.re_prune(q);
+    REQUIRE(clusterer.clustering().cluster_count == 2);
+    CHECK(clusterer.clustering().clusters[1].size_threshold == 1.0);
+    const auto far = clusterer.predict(std::array<double, 1>{100.0});
+    CHECK(far.long_edge);
+    CHECK(far.new_cluster);
+    CHECK_FALSE(clusterer.predict(std::array<double, 1>{12.0}).new_cluster);  // no edge (l = 0)
+    q.min_members = 1.5;
+    clusterer.re_prune(q);
+    CHECK(clusterer.clustering().clusters[1].size_threshold == 1.5);
+    CHECK(clusterer.predict(std::array<double, 1>{100.0}).long_edge);
+    CHECK_FALSE(clusterer.predict(std::array<double, 1>{100.0}).new_cluster);
+  }
   SECTION("bad queries") {
     CHECK_THROWS_WITH(clusterer.predict(std::array<double, 2>{1, 2}), Catch::Contains("predict") &&
                                                                           Catch::Contains("point dimension = 2") &&
