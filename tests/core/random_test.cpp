@@ -2,6 +2,8 @@
 #include <cairn/core.hpp>
 
 #include <algorithm>
+#include <cmath>
+#include <cstdint>
 #include <numeric>
 #include <set>
 #include <vector>
@@ -179,4 +181,53 @@ TEST_CASE("uniform01, uniform_index, standard_normal and shuffle: known answers"
   cairn::Rng r5(5);
   cairn::shuffle(v.begin(), v.end(), r5);
   CHECK(v == std::vector<int>{1, 0, 4, 9, 6, 3, 7, 8, 5, 2});
+  CHECK(r5() == 0x61857ad99b23c472ULL);  // shuffle of 10 uses exactly 9 draws (none for i = 1)
+}
+
+namespace {
+/// An engine that returns the values it is given, in order: the draws' edge cases on purpose.
+struct ScriptedEngine {
+  using result_type = std::uint64_t;
+  std::vector<std::uint64_t> values;
+  std::size_t calls = 0;
+  static constexpr result_type min() { return 0; }
+  static constexpr result_type max() { return ~result_type{0}; }
+  result_type operator()() { return values.at(calls++); }
+};
+}  // namespace
+
+TEST_CASE("uniform_index: Lemire's rejection at its exact threshold", "[core][random]") {
+  // n = 2⁶³ + 1: the threshold 2⁶⁴ mod n is 2⁶³ − 1, and the low word of x·n is x + 2⁶³·(x mod 2) mod 2⁶⁴.
+  const std::uint64_t n = (std::uint64_t{1} << 63) + 1;
+  {  // x = 2⁶⁴ − 1: low word = 2⁶³ − 1, exactly the threshold: accepted; high word 2⁶³.
+    ScriptedEngine e{{~std::uint64_t{0}}};
+    CHECK(cairn::uniform_index(e, n) == (std::uint64_t{1} << 63));
+    CHECK(e.calls == 1);
+  }
+  {  // x = 2⁶⁴ − 3: low word 2⁶³ − 3 < threshold: rejected; then x = 2⁶³: low word 2⁶³, high word 2⁶².
+    ScriptedEngine e{{~std::uint64_t{0} - 2, std::uint64_t{1} << 63}};
+    CHECK(cairn::uniform_index(e, n) == (std::uint64_t{1} << 62));
+    CHECK(e.calls == 2);
+  }
+  {  // x = 1: low word = n itself, not below n: accepted without the threshold; high word 0.
+    ScriptedEngine e{{1}};
+    CHECK(cairn::uniform_index(e, n) == 0);
+    CHECK(e.calls == 1);
+  }
+}
+
+TEST_CASE("standard_normal: the polar method rejects s = 0 and s >= 1", "[core][random]") {
+  // uniform01(x) = (x >> 11) · 2⁻⁵³, so x = 0 gives u = −1, x = 2⁶³ gives u = 0 and x = 3·2⁶² gives u = 0.5.
+  const std::uint64_t minus_one = 0, zero = std::uint64_t{1} << 63, half = std::uint64_t{3} << 62;
+  const double accepted = 0.5 * std::sqrt(-2.0 * std::log(0.25) / 0.25);        // the pair (0.5, 0): s = 0.25
+  for (const auto& rejected : {std::vector<std::uint64_t>{zero, zero},          // s = 0
+                               std::vector<std::uint64_t>{minus_one, zero},     // s = 1
+                               std::vector<std::uint64_t>{minus_one, half}}) {  // s = 1.25
+    ScriptedEngine e{rejected};
+    e.values.push_back(half);
+    e.values.push_back(zero);
+    INFO("first pair " << rejected[0] << ", " << rejected[1]);
+    CHECK(cairn::standard_normal(e) == Approx(accepted).epsilon(1e-15));
+    CHECK(e.calls == 4);
+  }
 }
