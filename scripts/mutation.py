@@ -313,6 +313,26 @@ class Runner:
         self.launcher = shutil.which("ccache")
         self.overlay = os.path.join(self.build, "overlay")
         self.commands = None
+        self.live = set()  # child processes running now: stopped on an interruption, whichever thread started them
+
+    def start(self, argv, **kwargs):
+        p = subprocess.Popen(argv, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, **kwargs)
+        self.live.add(p)
+        return p
+
+    def finish(self, p, timeout=None):
+        try:
+            return p.wait(timeout=timeout)
+        finally:
+            if p.poll() is None:
+                p.kill()
+                p.wait()
+            self.live.discard(p)
+
+    def stop_all(self):
+        for p in list(self.live):
+            if p.poll() is None:
+                p.kill()
 
     def log(self, *parts):
         print(*parts, flush=True)
@@ -372,19 +392,16 @@ class Runner:
                 if not self.args.no_pch:
                     argv[1:1] = ["-include", self.precompiled_header(argv, entry["directory"]), "-Winvalid-pch"]
                 objects.append(obj)
-                procs.append(subprocess.Popen(argv, cwd=entry["directory"], stdout=subprocess.DEVNULL,
-                                              stderr=subprocess.DEVNULL))
+                procs.append(self.start(argv, cwd=entry["directory"]))
                 while sum(p.poll() is None for p in procs) >= self.args.jobs:
                     time.sleep(0.05)
             ok = True
             for p in procs:
-                p.communicate()
-                ok = ok and p.returncode == 0
+                ok = self.finish(p) == 0 and ok
         finally:  # interrupted: stop the compilers too (they would write into the next run's objects)
             for p in procs:
                 if p.poll() is None:
-                    p.kill()
-                    p.wait()
+                    self.finish(p, 0)
         if not ok:
             return None
         exe = os.path.join(out_dir, "tests")
@@ -392,16 +409,13 @@ class Runner:
         support = os.path.join(target_dir, "libcairn_test_support.a")
         cxx = shlex.split(next(iter(self.commands.values()))["command"])[0]
         link = [cxx] + objects + ["-o", exe, support, "-pthread"]
-        return exe if subprocess.run(link, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL).returncode == 0 \
-            else None
+        return exe if self.finish(self.start(link)) == 0 else None
 
     def run_sources(self, exe, row, timeout):
         # --abort: the first failing assertion ends the run (a mutant is killed, and need not run to its end).
         argv = [exe, "--order", "lex", "--abort"] + ([row["filter"]] if row["filter"] else [])
         try:
-            r = subprocess.run(argv, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, timeout=timeout,
-                               cwd=self.build)
-            return "survived" if r.returncode == 0 else "killed"
+            return "survived" if self.finish(self.start(argv, cwd=self.build), timeout) == 0 else "killed"
         except subprocess.TimeoutExpired:
             return "timeout"
 
@@ -488,9 +502,45 @@ def describe(m):
     return m["mutated"].strip()
 
 
+def print_table(summary):
+    print("| header | mutants | not compiled | killed (of which time-outs) | survived | score |")
+    print("|---|---|---|---|---|---|")
+    for rel, total, counts, score, _ in summary:
+        print("| %s | %d | %d | %d (%d) | %d | %.1f %% |" % (rel, total, counts["not compiled"],
+                                                          counts["killed"] + counts["timeout"], counts["timeout"],
+                                                          counts["survived"], score))
+
+
+def report(files):
+    merged = {}
+    for name in files:
+        with open(name, encoding="utf-8") as f:
+            for r in json.load(f):
+                merged[(r["file"], r["line"], r["operator"], r["mutated"])] = r
+    summary = []
+    for rel in sorted({k[0] for k in merged}):
+        rs = [r for k, r in sorted(merged.items(), key=lambda kv: kv[0][1]) if k[0] == rel]
+        counts = {"killed": 0, "timeout": 0, "survived": 0, "not compiled": 0}
+        for r in rs:
+            counts[r["outcome"]] += 1
+        killed = counts["killed"] + counts["timeout"]
+        tried = killed + counts["survived"]
+        survivors = [{"line": r["line"], "operator": r["operator"], "mutated": r["mutated"], "original": r["original"]}
+                     for r in rs if r["outcome"] == "survived"]
+        summary.append((rel, len(rs), counts, 100.0 * killed / tried if tried else float("nan"), survivors))
+    print_table(summary)
+    for rel, _, _, _, survivors in summary:
+        for m in survivors:
+            print("survived: %s:%d [%s] %s" % (rel, m["line"], m["operator"], describe(m)))
+    return 0
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    parser.add_argument("files", nargs="+", help="headers to mutate (paths from the repository root)")
+    parser.add_argument("files", nargs="*", help="headers to mutate (paths from the repository root)")
+    parser.add_argument("--report", nargs="+", metavar="JSON", default=None,
+                        help="print the table of earlier runs' --json files (a later file's outcome for the same "
+                             "mutant replaces an earlier one: a run resumed with --lines) and exit")
     parser.add_argument("--map", default=os.path.join(ROOT, "scripts", "mutation_targets.txt"))
     parser.add_argument("--build-dir", default=os.path.join("build", "mutation"))
     parser.add_argument("--jobs", type=int, default=2)
@@ -507,6 +557,10 @@ def main():
     parser.add_argument("--json", default="", help="write every mutant's outcome to this file")
     args = parser.parse_args()
 
+    if args.report:
+        return report(args.report)
+    if not args.files:
+        parser.error("name at least one header")
     rows = read_map(args.map)
     runner = Runner(args)
     restorer = Restorer(runner.build)
@@ -634,6 +688,7 @@ def main():
             score = 100.0 * killed / tried if tried else float("nan")
             summary.append((rel, len(mutants), counts, score, survivors))
     except KeyboardInterrupt as e:
+        runner.stop_all()
         runner.log("mutation: interrupted (%s); the header is restored" % (e,))
         return 130
     finally:
@@ -642,12 +697,7 @@ def main():
     print()
     print("Mutation score, %s, %s" % (datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M UTC"),
                                       os.uname().nodename))
-    print("| header | mutants | not compiled | killed (of which time-outs) | survived | score |")
-    print("|---|---|---|---|---|---|")
-    for rel, total, counts, score, _ in summary:
-        print("| %s | %d | %d | %d (%d) | %d | %.1f %% |" % (rel, total, counts["not compiled"],
-                                                          counts["killed"] + counts["timeout"], counts["timeout"],
-                                                          counts["survived"], score))
+    print_table(summary)
     for rel, _, _, _, survivors in summary:
         for m in survivors:
             print("survived: %s:%d [%s] %s" % (rel, m["line"], m["operator"], describe(m)))

@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Core>
+
 #include "support/catch.hpp"
 #include "support/messages.hpp"
 
@@ -313,4 +315,20 @@ TEST_CASE("ranking: inputs over 4 MiB (huge-page buffers) give the exact AUC", "
   }
   CHECK(cairn::auc(wide, labels) == Approx(wide_u / (m * q)).epsilon(1e-14));
   CHECK(cairn::delong(wide, labels).auc == Approx(wide_u / (m * q)).epsilon(1e-14));
+}
+
+TEST_CASE("the input concepts: which score, weight and label types the ROC functions take", "[roc][concepts]") {
+  // Checked at run time (CHECK, not static_assert), so that a wrong concept fails a test rather than the build.
+  CHECK(cairn::ScoreSequence<std::vector<double>>);
+  CHECK(cairn::ScoreSequence<std::vector<int>>);
+  CHECK(cairn::ScoreSequence<Eigen::VectorXf>);
+  CHECK_FALSE(cairn::ScoreSequence<std::vector<long double>>);  // no order-preserving key for long double
+  CHECK_FALSE(cairn::ScoreSequence<std::vector<std::string>>);  // a sequence, but not of numbers
+  CHECK_FALSE(cairn::ScoreSequence<double>);
+  CHECK(cairn::WeightSequence<std::vector<float>>);
+  CHECK_FALSE(cairn::WeightSequence<std::vector<std::string>>);
+  CHECK_FALSE(cairn::WeightSequence<int>);
+  CHECK(cairn::LabelInput<std::vector<int>>);
+  CHECK_FALSE(cairn::LabelInput<std::vector<std::string>>);  // names need cairn::binary_labels
+  CHECK(cairn::LabelInput<cairn::BinaryLabels<std::vector<std::string>>>);
 }
