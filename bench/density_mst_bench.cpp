@@ -77,7 +77,7 @@ cairn::DensityTree naive_tree(const RowMatrix& x) {
   return tree;
 }
 
-const cairn::DensityMstParameters defaults{};  // two passes
+const cairn::DensityMstParameters defaults = cairn::DensityMstParameters::paper();  // the rules, two passes
 
 /// The scene's tree and two pruning passes, with the coordinates in T (the scene is stored as double).
 template <class T>
@@ -96,7 +96,7 @@ void BM_scene_end_to_end(benchmark::State& state) {
 /// The clusterer object as a user calls it (tree, pruning, centroids and the copy kept for predict).
 void BM_scene_clusterer_fit(benchmark::State& state) {
   const RowMatrix& x = scene();
-  cairn::DensityMstClusterer clusterer;
+  cairn::DensityMstClusterer<cairn::Euclidean, cairn::InverseSum> clusterer(defaults);
   for (auto _ : state) {
     const auto& c = clusterer.fit(x, {.threads = {1}});
     benchmark::DoNotOptimize(c.labels.data());
@@ -106,7 +106,7 @@ void BM_scene_clusterer_fit(benchmark::State& state) {
 /// predict on the fitted scene: one query (a training point moved off the data) against the 300 kept points.
 void BM_scene_clusterer_predict(benchmark::State& state) {
   const RowMatrix& x = scene();
-  cairn::DensityMstClusterer clusterer;
+  cairn::DensityMstClusterer<cairn::Euclidean, cairn::InverseSum> clusterer(defaults);
   clusterer.fit(x, {.threads = {1}});
   Eigen::VectorXd query = x.row(17).transpose();
   query[0] += 0.25;
@@ -167,7 +167,8 @@ const cairn::DensityTree& synthetic_tree(std::size_t n) {
 }
 
 // Parameters that make both passes cut: the soft length rule fires on the exponential tail.
-const cairn::DensityMstParameters reprune_parameters{.C1 = 2.0, .K1 = 0.0, .C2 = 2.0, .K2 = 0.0, .min_members = 5};
+const cairn::DensityMstParameters reprune_parameters{
+    .C1 = 2.0, .K1 = 0.0, .C2 = 2.0, .K2 = 0.0, .min_members = 5, .selection = cairn::DensityMstSelection::rules};
 
 /// Re-pruning as training and DensityMstClusterer::re_prune do it: the tree laid out once, buffers reused.
 void BM_reprune(benchmark::State& state) {

@@ -67,7 +67,7 @@ void BM_TrainingEvaluation(benchmark::State& state) {
   const auto& training = state.range(2) == 300 ? paper_training(cairn::DensityKind::inverse_sum) : large_training();
   auto scorer = cairn::detail::training_scorer(training, static_cast<int>(state.range(0)),
                                                static_cast<std::size_t>(state.range(1)));
-  const cairn::DensityMstParameters p;
+  const auto p = cairn::DensityMstParameters::paper();  // the rules, the paper's density
   for (auto _ : state) benchmark::DoNotOptimize(scorer.evaluate(p, false).mean_count_error);
   state.counters["evaluations/s"] = benchmark::Counter(1.0, benchmark::Counter::kIsIterationInvariantRate);
   state.counters["nodes/s"] =
@@ -88,7 +88,7 @@ BENCHMARK(BM_TrainingEvaluation)
 void BM_TrainingEvaluationAri(benchmark::State& state) {
   const auto& training = paper_training(cairn::DensityKind::inverse_sum);
   auto scorer = cairn::detail::training_scorer(training, 1, cairn::detail::density_mst_training_block_nodes);
-  const cairn::DensityMstParameters p;
+  const auto p = cairn::DensityMstParameters::paper();  // the rules, the paper's density
   for (auto _ : state) benchmark::DoNotOptimize(scorer.evaluate(p, true).mean_adjusted_rand);
   state.counters["evaluations/s"] = benchmark::Counter(1.0, benchmark::Counter::kIsIterationInvariantRate);
 }
@@ -97,7 +97,7 @@ BENCHMARK(BM_TrainingEvaluationAri)->Unit(benchmark::kMicrosecond);
 /// Reference: the same evaluation through the public prune(), one call per scene on one thread.
 void BM_TrainingEvaluationViaPrune(benchmark::State& state) {
   const auto& training = paper_training(cairn::DensityKind::inverse_sum);
-  const cairn::DensityMstParameters p;
+  const auto p = cairn::DensityMstParameters::paper();  // the rules, the paper's density
   for (auto _ : state) {
     std::size_t error = 0;
     for (std::size_t s = 0; s < training.size(); ++s) {

@@ -27,15 +27,24 @@ void set(cairn::DensityMstParameters& p, const std::string& assignment) {
     return;
   }
   const double v = std::stod(value);
-  if (name == "C1") p.C1 = v;
-  else if (name == "K1") p.K1 = v;
-  else if (name == "L1") p.L1 = v;
-  else if (name == "C2") p.C2 = v;
-  else if (name == "K2") p.K2 = v;
-  else if (name == "L2") p.L2 = v;
-  else if (name == "min_members") p.min_members = v;
-  else if (name == "passes") p.passes = static_cast<int>(v);
-  else throw std::invalid_argument("--set " + assignment + ": unknown parameter");
+  if (name == "C1")
+    p.C1 = v;
+  else if (name == "K1")
+    p.K1 = v;
+  else if (name == "L1")
+    p.L1 = v;
+  else if (name == "C2")
+    p.C2 = v;
+  else if (name == "K2")
+    p.K2 = v;
+  else if (name == "L2")
+    p.L2 = v;
+  else if (name == "min_members")
+    p.min_members = v;
+  else if (name == "passes")
+    p.passes = static_cast<int>(v);
+  else
+    throw std::invalid_argument("--set " + assignment + ": unknown parameter");
 }
 
 }  // namespace
@@ -46,9 +55,12 @@ int main(int argc, char** argv) {
     std::vector<std::string> sets, positional;
     for (int a = 1; a < argc; ++a) {
       const std::string arg = argv[a];
-      if (arg == "--paper") p = cairn::DensityMstParameters::paper();
-      else if (arg == "--set" && a + 1 < argc) sets.emplace_back(argv[++a]);
-      else positional.push_back(arg);
+      if (arg == "--paper")
+        p = cairn::DensityMstParameters::paper();
+      else if (arg == "--set" && a + 1 < argc)
+        sets.emplace_back(argv[++a]);
+      else
+        positional.push_back(arg);
     }
     for (const auto& s : sets) set(p, s);
     cairn::validate(p, "hdbscan_driver");

@@ -60,19 +60,22 @@ void print_clusters(const char* title, const cairn::DensityMstClustering& c, con
 int main() {
   const Scene scene = make_scene(42);
 
-  // Default parameters: C1 = 1.5, K1 = 1, C2 = 4, K2 = 0.5, L1 = L2 = inf, min_members = 10, 2 passes.
+  // Default parameters: the stability selection (clusters of at least 15 points) on the sum-inverse density tree.
   cairn::DensityMstClusterer clusterer;
   const auto& clustering = clusterer.fit(scene.features);  // O(d n²) tree, then O(n) pruning
   print_clusters("default parameters", clustering, scene);
 
-  // Re-prune the same tree: a stricter soft length rule in pass 1, a single pass. No distances are recomputed.
+  // Re-prune the same tree with the paper's rules (Mundhenk et al. 2004, eq. 1.3): a strict soft length rule in
+  // pass 1, a single pass. No distances are recomputed.
   cairn::DensityMstParameters strict = clusterer.parameters();
+  strict.selection = cairn::DensityMstSelection::rules;
   strict.C1 = 3.0;
   strict.passes = 1;
   print_clusters("C1 = 3, one pass", clusterer.re_prune(strict), scene);
 
   // Or prune any tree with the free function (the same result as re_prune).
-  cairn::DensityMstParameters loose{.C1 = 0.5, .K1 = 0.0, .C2 = 4.0, .K2 = 0.5, .min_members = 5};
+  cairn::DensityMstParameters loose{
+      .C1 = 0.5, .K1 = 0.0, .C2 = 4.0, .K2 = 0.5, .min_members = 5, .selection = cairn::DensityMstSelection::rules};
   print_clusters("C1 = 0.5, K1 = 0", cairn::prune(clusterer.tree(), loose), scene);
 
   // Back to the defaults, then place new features: one near object 0's first feature, one far from everything.
@@ -85,9 +88,10 @@ int main() {
     std::printf("new feature -> cluster %zu (parent %zu at distance %.3f)%s\n", p.label, p.parent, p.edge_length,
                 p.long_edge ? ", an unusually long edge" : "");
   }
-  // A far feature starts a new cluster only when the hard length rule says so (a single point is smaller than
-  // any minimum size): give the last pass a maximum edge length.
+  // With the rules, a far feature starts a new cluster only when the hard length rule says so (a single point is
+  // smaller than any minimum size): give the last pass a maximum edge length.
   cairn::DensityMstParameters hard = cairn::DensityMstParameters{};
+  hard.selection = cairn::DensityMstSelection::rules;
   hard.L2 = 10.0;
   clusterer.re_prune(hard);
   std::printf("with L2 = 10 the far feature %s\n",

@@ -34,10 +34,22 @@ namespace {
 
 constexpr double inf = std::numeric_limits<double>::infinity();
 
+// These tests pin the paper's rules and density (eq. 1.1): they name them, whatever the defaults are.
+constexpr auto rules = cairn::DensityMstSelection::rules;
+constexpr auto inverse_sum = cairn::DensityKind::inverse_sum;
+using PaperClusterer = cairn::DensityMstClusterer<cairn::Euclidean, cairn::InverseSum>;
+
 // The 1-D set of density_mst_test.cpp: x = 0, 1, 2, 10, 11, 12 → clusters {0,1,2} (label 0), {10,11,12} (label 1).
 const std::vector<double> line{0, 1, 2, 10, 11, 12};
-const cairn::DensityMstParameters line_parameters{
-    .C1 = 1, .K1 = 0, .L1 = inf, .C2 = 1, .K2 = 0, .L2 = inf, .min_members = 0};
+const cairn::DensityMstParameters line_parameters{.C1 = 1,
+                                                  .K1 = 0,
+                                                  .L1 = inf,
+                                                  .C2 = 1,
+                                                  .K2 = 0,
+                                                  .L2 = inf,
+                                                  .min_members = 0,
+                                                  .density = inverse_sum,
+                                                  .selection = rules};
 
 Eigen::Map<const Eigen::MatrixXd> line_points() { return {line.data(), 6, 1}; }
 
@@ -65,7 +77,7 @@ concept can_predict = requires(const Clusterer& c, const Q& q) {
 }  // namespace
 
 TEST_CASE("predict on the hand-computed 1-D set", "[density_mst][predict]") {
-  cairn::DensityMstClusterer clusterer(line_parameters);
+  PaperClusterer clusterer(line_parameters);
   clusterer.fit(line_points());
   SECTION("training points return their own label, parent and density") {
     for (std::size_t i = 0; i < line.size(); ++i) {
@@ -133,7 +145,7 @@ TEST_CASE("predict: the densest query links to its nearest training point", "[de
   // at equal distance → index 0. Query 0.5 with x = −1, 1, 3: ρ_j = 1/6, 1/4, 1/6; ρ(0.5) = 1/(1.5+0.5+2.5) = 1/4.5
   // < 1/4: parent 1. Query at 1 with x = −1, 1, 3 is a training point.
   const std::vector<double> three{-1, 1, 3};
-  cairn::DensityMstClusterer clusterer;
+  PaperClusterer clusterer(cairn::DensityMstParameters::paper());
   clusterer.fit(Eigen::Map<const Eigen::MatrixXd>(three.data(), 3, 1));
   CHECK(clusterer.predict(std::array<double, 1>{0.5}).parent == 1);
   CHECK_FALSE(clusterer.predict(std::array<double, 1>{0.5}).densest);
@@ -181,7 +193,7 @@ TEMPLATE_LIST_TEST_CASE("predict returns each training point's label for every p
       points.push_back(p);
     }
   }
-  cairn::DensityMstClusterer clusterer({.C1 = 2.0, .K1 = 0.0, .min_members = 3});
+  PaperClusterer clusterer({.C1 = 2.0, .K1 = 0.0, .min_members = 3, .density = inverse_sum, .selection = rules});
   const auto& c = clusterer.fit(points);
   CHECK(c.cluster_count >= 2);  // the two groups, 40 apart, at least
   REQUIRE(c.clusters[0].centroid.size() == 3);
@@ -222,7 +234,8 @@ TEST_CASE("predict with a user type and a user distance", "[density_mst][predict
 
 TEST_CASE("predict agrees with a brute-force placement on random data", "[density_mst][predict]") {
   const auto points = quarter_points(23, 80);
-  cairn::DensityMstClusterer clusterer({.C1 = 1.5, .K1 = 0.0, .L2 = 6.0, .min_members = 3});
+  PaperClusterer clusterer(
+      {.C1 = 1.5, .K1 = 0.0, .L2 = 6.0, .min_members = 3, .density = inverse_sum, .selection = rules});
   const auto& c = clusterer.fit(points);
   const auto& tree = clusterer.tree();
   cairn::Rng rng(99);
@@ -260,7 +273,7 @@ TEST_CASE("predict agrees with a brute-force placement on random data", "[densit
 
 TEST_CASE("predict takes any point type of the fitted dimension", "[density_mst][predict]") {
   const auto points = quarter_points(31, 45);
-  cairn::DensityMstClusterer clusterer({.C1 = 1.5, .K1 = 0.0, .min_members = 3});
+  PaperClusterer clusterer({.C1 = 1.5, .K1 = 0.0, .min_members = 3, .density = inverse_sum, .selection = rules});
   clusterer.fit(points);
   // Coordinates that are exact in float, so every spelling of the query is the same point.
   const std::array<double, 3> x{12.25, 3.5, 40.75};
@@ -324,10 +337,11 @@ TEST_CASE("fit keeps its own copy: fit on a temporary is safe and later changes 
         m(i, k) = reference_points[static_cast<std::size_t>(i)][static_cast<std::size_t>(k)];
     return m;
   };
-  const cairn::DensityMstParameters p{.C1 = 1.5, .K1 = 0.0, .min_members = 3};
+  const cairn::DensityMstParameters p{
+      .C1 = 1.5, .K1 = 0.0, .min_members = 3, .density = inverse_sum, .selection = rules};
   const std::vector<std::array<double, 3>> queries{{1, 2, 3}, {45, 45, 45}, {20, 20, 20}, {8.25, 0.5, 9.75}};
 
-  cairn::DensityMstClusterer named(p);
+  PaperClusterer named(p);
   Eigen::MatrixXd x = matrix();
   named.fit(x);
   std::vector<cairn::DensityMstPrediction> before;
@@ -335,7 +349,7 @@ TEST_CASE("fit keeps its own copy: fit on a temporary is safe and later changes 
   const auto centroids = named.clustering().clusters[0].centroid;
 
   SECTION("a temporary matrix") {
-    cairn::DensityMstClusterer temporary(p);
+    PaperClusterer temporary(p);
     temporary.fit(matrix());                  // the matrix is destroyed at the end of this statement
     std::vector<double> churn(60 * 3, -1e9);  // reuse the freed memory, if the allocator likes to
     CHECK(churn.size() == 180);
@@ -370,7 +384,8 @@ TEST_CASE("fit keeps its own copy: fit on a temporary is safe and later changes 
 TEST_CASE("the clusterer's metric and density policy: user kernels and metrics through the template",
           "[density_mst][predict][policy]") {
   const auto points = quarter_points(53, 50);
-  const cairn::DensityMstParameters p{.C1 = 1.5, .K1 = 0.0, .min_members = 3};
+  const cairn::DensityMstParameters p{
+      .C1 = 1.5, .K1 = 0.0, .min_members = 3, .density = inverse_sum, .selection = rules};
   cairn::Rng rng(5);
   std::vector<std::array<double, 3>> queries(12);
   for (auto& q : queries)
@@ -443,8 +458,8 @@ TEST_CASE("the clusterer's metric and density policy: user kernels and metrics t
   }
   SECTION("another metric (L1) with the authors' density") {
     cairn::DensityMstClusterer clusterer(
-        {.C1 = 1.5, .K1 = 0.0, .min_members = 3, .density = cairn::DensityKind::sum_inverse}, cairn::L1{},
-        cairn::SumInverse{});
+        {.C1 = 1.5, .K1 = 0.0, .min_members = 3, .density = cairn::DensityKind::sum_inverse, .selection = rules},
+        cairn::L1{}, cairn::SumInverse{});
     clusterer.fit(points);
     const cairn::DensityTree direct(points, cairn::L1{}, cairn::SumInverse{});
     CHECK(clusterer.tree().density == direct.density);
@@ -453,11 +468,11 @@ TEST_CASE("the clusterer's metric and density policy: user kernels and metrics t
   }
   SECTION("parameters that name another density than the policy are rejected") {
     const cairn::DensityMstParameters sum_inverse{.density = cairn::DensityKind::sum_inverse};
-    CHECK(cairn::testing::invalid_input_message([&] { cairn::DensityMstClusterer c(sum_inverse); }) ==
+    CHECK(cairn::testing::invalid_input_message([&] { PaperClusterer c(sum_inverse); }) ==
           "cairn::DensityMstClusterer: parameters.density = sum_inverse: differs from the clusterer's density policy "
           "inverse_sum: give the clusterer the policy the parameters name (cairn::visit_density)");
     CHECK_THROWS_WITH(
-        cairn::DensityMstClusterer(cairn::DensityMstParameters{}, cairn::Euclidean{}, cairn::SumInverse{}),
+        cairn::DensityMstClusterer(cairn::DensityMstParameters::paper(), cairn::Euclidean{}, cairn::SumInverse{}),
         Catch::Contains("parameters.density = inverse_sum") && Catch::Contains("policy sum_inverse"));
     // A user kernel is not one of the named densities: parameters.density is not used.
     CHECK_NOTHROW(cairn::DensityMstClusterer(sum_inverse, cairn::Euclidean{}, cairn::GaussianKernel{}));
@@ -479,7 +494,7 @@ TEST_CASE("a clusterer that keeps point items: Hamming distance on bit strings",
   for (std::uint64_t i = 0; i < 8; ++i) items.push_back({i});
   for (std::uint64_t i = 0; i < 8; ++i) items.push_back({~i});
   cairn::DensityMstClusterer<cairn::Hamming, cairn::InverseSum, Bits> clusterer(
-      {.C1 = 1, .K1 = 0, .min_members = 0, .passes = 1}, cairn::Hamming{});
+      {.C1 = 1, .K1 = 0, .min_members = 0, .passes = 1, .density = inverse_sum, .selection = rules}, cairn::Hamming{});
   const auto& c = clusterer.fit(items);
   REQUIRE(c.cluster_count == 2);
   for (std::size_t i = 1; i < 8; ++i) CHECK(c.labels[i] == c.labels[0]);

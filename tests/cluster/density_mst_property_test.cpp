@@ -2,11 +2,14 @@
 // member list per component), re-prune = fresh prune, label order and summaries, and rejected input.
 #include <cairn/cluster.hpp>
 #include <cairn/core.hpp>
+#include <cairn/measure/pair_counting.hpp>
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <functional>
 #include <limits>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -45,6 +48,7 @@ cairn::DensityTree random_tree(cairn::Rng& rng, std::size_t n) {
 
 cairn::DensityMstParameters random_parameters(cairn::Rng& rng) {
   cairn::DensityMstParameters p;
+  p.selection = cairn::DensityMstSelection::rules;
   p.C1 = cairn::uniform_real(rng, -0.5, 3.0);
   p.K1 = cairn::uniform_real(rng, -1.0, 2.0);
   p.L1 = cairn::uniform01(rng) < 0.5 ? inf : cairn::uniform_real(rng, 5.0, 100.0);
@@ -222,7 +226,8 @@ TEST_CASE("re_prune equals a fresh fit and the free prune on random data", "[den
 
 TEST_CASE("summarize computes each cluster's centroid", "[density_mst][summary]") {
   const Eigen::MatrixXd x = blobs(5, 90, 2, 3);
-  cairn::DensityMstClusterer clusterer({.C1 = 1.0, .K1 = 0.0, .C2 = 1.5, .K2 = 0.0, .min_members = 5});
+  cairn::DensityMstClusterer clusterer(
+      {.C1 = 1.0, .K1 = 0.0, .C2 = 1.5, .K2 = 0.0, .min_members = 5, .selection = cairn::DensityMstSelection::rules});
   const auto& c = clusterer.fit(x);
   REQUIRE(c.cluster_count >= 2);
   for (std::size_t k = 0; k < c.cluster_count; ++k) {
@@ -296,7 +301,14 @@ TEST_CASE("invalid parameters are rejected with the parameter and its value", "[
   rejects({.density = static_cast<cairn::DensityKind>(7)}, "parameters.density = 7");
   CHECK_NOTHROW(cairn::validate(cairn::DensityMstParameters{}));
   // Allowed: negative C and K (the rules stay well defined), L = 0 and L = +inf, min_members = 0.
-  CHECK_NOTHROW(cairn::prune(tree, {.C1 = -1, .K1 = -2, .L1 = 0, .C2 = -1, .K2 = -2, .L2 = inf, .min_members = 0}));
+  CHECK_NOTHROW(cairn::prune(tree, {.C1 = -1,
+                                    .K1 = -2,
+                                    .L1 = 0,
+                                    .C2 = -1,
+                                    .K2 = -2,
+                                    .L2 = inf,
+                                    .min_members = 0,
+                                    .selection = cairn::DensityMstSelection::rules}));
 }
 
 TEST_CASE("inconsistent trees are rejected", "[density_mst][errors]") {
@@ -338,13 +350,191 @@ TEST_CASE("re_prune is rejected before fit and for another density", "[density_m
                     Catch::Contains("re_prune") && Catch::Contains("fit() has not been called"));
   CHECK_THROWS_WITH(clusterer.predict(std::array<double, 2>{0, 0}), Catch::Contains("fit() has not been called"));
   clusterer.fit(blobs(1, 20, 2, 2));
-  // The density is the clusterer's policy (InverseSum here): parameters naming another one are rejected.
-  CHECK_THROWS_WITH(clusterer.re_prune({.density = cairn::DensityKind::sum_inverse}),
-                    Catch::Contains("parameters.density = sum_inverse") &&
-                        Catch::Contains("differs from the clusterer's density policy inverse_sum"));
+  // The density is the clusterer's policy (SumInverse, the default, here): parameters naming another one are
+  // rejected.
+  CHECK_THROWS_WITH(clusterer.re_prune(cairn::DensityMstParameters::paper()),
+                    Catch::Contains("parameters.density = inverse_sum") &&
+                        Catch::Contains("differs from the clusterer's density policy sum_inverse"));
   CHECK_THROWS_WITH(clusterer.re_prune({.passes = -1}), Catch::Contains("parameters.passes = -1"));
   CHECK_THROWS_WITH(clusterer.fit(Eigen::MatrixXd(0, 2)), Catch::Contains("points.size() = 0"));
   Eigen::MatrixXd bad = blobs(1, 5, 2, 1);
   bad(3, 1) = std::numeric_limits<double>::quiet_NaN();
   CHECK_THROWS_WITH(clusterer.fit(bad), Catch::Contains("points[3][1] = nan"));
+}
+
+namespace {
+
+/// The stability selection by explicit recursion over node sets (Campello, Moulavi & Sander 2013, §3.2–3.3): a
+/// group's longest edge (ties: the later node in the density order) splits it; sides of at least `min_size` nodes
+/// are clusters, smaller ones fall out; stability Σ (λ_leave − λ_birth) with λ = −log max(l, smallest/2); excess
+/// of mass from the leaves up, the whole tree included. Returns the cut flag of every node's edge. O(n²).
+std::vector<int> oracle_stability_cuts(const cairn::DensityTree& tree, double min_size) {
+  const std::size_t n = tree.size();
+  std::vector<int> cut(n, 0);
+  double smallest = inf;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (tree.parent[i] != none && tree.edge_length[i] > 0) smallest = std::min(smallest, tree.edge_length[i]);
+  }
+  if (smallest == inf) return cut;
+  const auto level = [&](double l) { return -std::log(std::max(l, 0.5 * smallest)); };
+  struct Cluster {
+    double stability = 0;
+    std::vector<std::size_t> children;
+    std::size_t split = 0;
+    bool selected = false;
+  };
+  std::vector<Cluster> clusters(1);
+  // The longest edge inside a group: a member whose parent is also a member.
+  const auto longest = [&](const std::vector<std::size_t>& group, const std::vector<char>& in) {
+    std::size_t best = none;
+    for (const std::size_t i : group) {
+      if (tree.parent[i] == none || !in[tree.parent[i]]) continue;
+      if (best == none || tree.edge_length[i] > tree.edge_length[best] ||
+          (tree.edge_length[i] == tree.edge_length[best] && tree.rank[i] > tree.rank[best])) {
+        best = i;
+      }
+    }
+    return best;
+  };
+  std::function<void(std::vector<std::size_t>, std::size_t, double)> condense = [&](std::vector<std::size_t> group,
+                                                                                    std::size_t c, double birth) {
+    while (true) {
+      std::vector<char> in(n, 0);
+      for (const std::size_t i : group) in[i] = 1;
+      const std::size_t e = longest(group, in);
+      if (e == none) {  // a single node kept as a cluster-sized side
+        clusters[c].stability += level(0.0) - birth;
+        return;
+      }
+      // The side of e: members whose path of members up the tree reaches e.
+      std::vector<std::size_t> below, above;
+      for (const std::size_t i : group) {
+        std::size_t v = i;
+        while (v != e && tree.parent[v] != none && in[tree.parent[v]]) v = tree.parent[v];
+        (v == e ? below : above).push_back(i);
+      }
+      const double lambda = level(tree.edge_length[e]);
+      const bool big_below = static_cast<double>(below.size()) >= min_size;
+      const bool big_above = static_cast<double>(above.size()) >= min_size;
+      if (big_below && big_above) {
+        clusters[c].stability += (lambda - birth) * static_cast<double>(group.size());
+        for (auto* side : {&below, &above}) {
+          clusters.push_back({});
+          const std::size_t k = clusters.size() - 1;
+          clusters[k].split = e;
+          clusters[c].children.push_back(k);
+          condense(*side, k, lambda);
+        }
+        return;
+      }
+      if (!big_below) clusters[c].stability += (lambda - birth) * static_cast<double>(below.size());
+      if (!big_above) clusters[c].stability += (lambda - birth) * static_cast<double>(above.size());
+      if (big_below) {
+        group = below;
+      } else if (big_above) {
+        group = above;
+      } else {
+        return;
+      }
+    }
+  };
+  std::vector<std::size_t> all(n);
+  for (std::size_t i = 0; i < n; ++i) all[i] = i;
+  std::size_t top = none;
+  {
+    std::vector<char> in(n, 1);
+    top = longest(all, in);
+  }
+  condense(all, 0, level(tree.edge_length[top]));
+  std::function<double(std::size_t)> excess = [&](std::size_t c) {
+    if (clusters[c].children.empty()) {
+      clusters[c].selected = true;
+      return clusters[c].stability;
+    }
+    double below = 0;
+    for (const std::size_t k : clusters[c].children) below += excess(k);
+    clusters[c].selected = clusters[c].stability >= below;
+    return clusters[c].selected ? clusters[c].stability : below;
+  };
+  excess(0);
+  std::function<void(std::size_t)> mark = [&](std::size_t c) {
+    if (clusters[c].selected) return;
+    for (const std::size_t k : clusters[c].children) {
+      cut[clusters[k].split] = 1;
+      mark(k);
+    }
+  };
+  mark(0);
+  return cut;
+}
+
+}  // namespace
+
+TEST_CASE("prune, stability selection, equals the recursive oracle on random trees",
+          "[density_mst][prune][stability][oracle]") {
+  const std::uint64_t seed = 20261218;
+  cairn::Rng rng(seed);
+  std::size_t with_cuts = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    const std::size_t n = 1 + cairn::uniform_index(rng, trial < 40 ? 10 : 120);
+    const auto tree = random_tree(rng, n);
+    cairn::DensityMstParameters p;
+    p.min_members = cairn::uniform_real(rng, 0.0, 12.0);
+    INFO("seed " << seed << " trial " << trial << " n " << n << " min_members " << p.min_members);
+    const auto fast = cairn::prune(tree, p);
+    const auto cuts = oracle_stability_cuts(tree, p.min_members);
+    for (std::size_t i = 0; i < n; ++i) REQUIRE(fast.cut_pass[i] == cuts[i]);
+    // Labels: components of the cut tree, numbered in the density order of their roots.
+    std::vector<std::size_t> labels(n);
+    std::size_t k = 0;
+    for (std::size_t r = 0; r < n; ++r) {
+      const std::size_t i = tree.order[r];
+      labels[i] = (r == 0 || cuts[i] != 0) ? k++ : labels[tree.parent[i]];
+    }
+    REQUIRE(fast.labels == labels);
+    CHECK(fast.cluster_count == k);
+    with_cuts += k > 1;
+  }
+  CHECK(with_cuts > 50);  // the comparison is not vacuous
+}
+
+// Three clean Gaussian blobs from scikit-learn (tests/fixtures/density_mst/blobs3.csv,
+// scripts/fixtures/blobs_sklearn.py: make_blobs(n_samples=300, centers=3, n_features=3, cluster_std=1.0,
+// random_state=s), s = 0..19).
+TEST_CASE("the defaults find the three blobs of make_blobs; the paper preset splits some", "[density_mst][defaults]") {
+  std::ifstream in(std::string(CAIRN_SOURCE_DIR) + "/tests/fixtures/density_mst/blobs3.csv");
+  REQUIRE(in);
+  std::vector<std::vector<double>> rows(20);
+  std::vector<std::vector<std::size_t>> truth(20);
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#' || line[0] == 's') continue;  // the version line and the header
+    std::stringstream fields(line);
+    std::string cell;
+    std::vector<double> v;
+    while (std::getline(fields, cell, ',')) v.push_back(std::stod(cell));
+    REQUIRE(v.size() == 5);
+    const auto s = static_cast<std::size_t>(v[0]);
+    truth[s].push_back(static_cast<std::size_t>(v[1]));
+    rows[s].insert(rows[s].end(), v.begin() + 2, v.end());
+  }
+  const auto found = [&](const cairn::DensityMstParameters& p) {
+    std::size_t good = 0;
+    for (std::size_t s = 0; s < 20; ++s) {
+      REQUIRE(truth[s].size() == 300);
+      const Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>> x(rows[s].data(), 300, 3);
+      const auto c = cairn::prune(cairn::make_density_tree(x, p.density), p);
+      good += c.cluster_count == 3 && cairn::adjusted_rand_index(truth[s], c.labels) >= 0.95;
+    }
+    return good;
+  };
+  CHECK(found(cairn::DensityMstParameters{}) == 20);
+  // The clusterer with its defaults is the same as prune on the sum-inverse tree.
+  cairn::DensityMstClusterer clusterer;
+  const Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>> x0(rows[0].data(), 300, 3);
+  CHECK(clusterer.fit(x0).labels ==
+        cairn::prune(cairn::DensityTree(x0, cairn::Euclidean{}, cairn::SumInverse{}), cairn::DensityMstParameters{})
+            .labels);
+  // The rules with the values this library shipped before (measured: 13 of these 20 seeds).
+  CHECK(found(cairn::DensityMstParameters::paper()) == 13);
 }

@@ -5,6 +5,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <string>
 #include <vector>
 
 #include "support/catch.hpp"
@@ -54,7 +55,15 @@ constexpr std::size_t none = cairn::DensityTree::no_parent;
 cairn::DensityTree tree_a() { return hand_tree({none, 0, 1, 1, 0, 4, 5}, {0, 10, 1, 1, 1, 1, 10}, identity_order(7)); }
 
 cairn::DensityMstParameters one_pass(double C, double K, double L, double min_members) {
-  return {.C1 = C, .K1 = K, .L1 = L, .C2 = 0, .K2 = 0, .L2 = inf, .min_members = min_members, .passes = 1};
+  return {.C1 = C,
+          .K1 = K,
+          .L1 = L,
+          .C2 = 0,
+          .K2 = 0,
+          .L2 = inf,
+          .min_members = min_members,
+          .passes = 1,
+          .selection = cairn::DensityMstSelection::rules};
 }
 
 }  // namespace
@@ -153,8 +162,15 @@ cairn::DensityTree tree_b() {
 
 TEST_CASE("prune: the second pass uses each pass-1 component's own statistics", "[density_mst][prune]") {
   const auto tree = tree_b();
-  cairn::DensityMstParameters p{
-      .C1 = 2, .K1 = 0, .L1 = inf, .C2 = 1.5, .K2 = -0.5, .L2 = inf, .min_members = 0, .passes = 1};
+  cairn::DensityMstParameters p{.C1 = 2,
+                                .K1 = 0,
+                                .L1 = inf,
+                                .C2 = 1.5,
+                                .K2 = -0.5,
+                                .L2 = inf,
+                                .min_members = 0,
+                                .passes = 1,
+                                .selection = cairn::DensityMstSelection::rules};
   const auto first = cairn::prune(tree, p);
   CHECK(first.labels == std::vector<std::size_t>{0, 0, 0, 0, 1, 1, 1, 1, 1, 1});
   CHECK(first.passes_run == 1);
@@ -186,8 +202,15 @@ TEST_CASE("prune: the second pass hard length L2", "[density_mst][prune]") {
   const auto tree = tree_b();
   // min_members = 50 blocks every soft cut, so pass 1 leaves the whole tree; pass 2's L2 = 3.5 then cuts every
   // edge longer than 3.5 (nodes 1, 2, 3: 10; node 4: 100; node 8: 4) whatever the sizes.
-  cairn::DensityMstParameters p{
-      .C1 = 2, .K1 = 0, .L1 = inf, .C2 = 100, .K2 = 100, .L2 = 3.5, .min_members = 50, .passes = 2};
+  cairn::DensityMstParameters p{.C1 = 2,
+                                .K1 = 0,
+                                .L1 = inf,
+                                .C2 = 100,
+                                .K2 = 100,
+                                .L2 = 3.5,
+                                .min_members = 50,
+                                .passes = 2,
+                                .selection = cairn::DensityMstSelection::rules};
   const auto c = cairn::prune(tree, p);
   CHECK(c.cut_pass == std::vector<int>{0, 2, 2, 2, 2, 0, 0, 0, 2, 0});
   CHECK(c.labels == std::vector<std::size_t>{0, 1, 2, 3, 4, 4, 4, 4, 5, 5});
@@ -219,12 +242,12 @@ TEST_CASE("prune: labels follow the roots' density order, not their indices", "[
 
 TEST_CASE("prune: a single node and a single edge", "[density_mst][prune]") {
   const auto one = hand_tree({none}, {0}, {0});
-  const auto c1 = cairn::prune(one, {});
+  const auto c1 = cairn::prune(one, cairn::DensityMstParameters::paper());
   CHECK(c1.cluster_count == 1);
   CHECK(c1.labels == std::vector<std::size_t>{0});
   CHECK(c1.clusters[0].size == 1);
   const auto two = hand_tree({1, none}, {3, 0}, {1, 0});
-  CHECK(cairn::prune(two, {}).cluster_count == 1);  // σ_l = 0: soft rule never fires
+  CHECK(cairn::prune(two, cairn::DensityMstParameters::paper()).cluster_count == 1);  // σ_l = 0: soft rule never fires
   CHECK(cairn::prune(two, one_pass(0, 0, 2.5, 0)).roots == std::vector<std::size_t>{1, 0});  // hard rule
 }
 
@@ -233,7 +256,16 @@ TEST_CASE("DensityMstClusterer on a 1-D set whose tree is computed by hand", "[d
   // Order: 2, 3, 1, 4, 0, 5. Parents: 3→2 (8), 1→2 (1), 4→3 (1), 0→1 (1), 5→4 (1).
   // Pass 1: lengths 8,1,1,1,1: μ_l = 2.4, σ_l = 2.8; C1 = 1: 5.6 > 2.8. D: 6,3,2,2,1,1 → μ_D = 2.5, s(3) = 3 → cut.
   const std::vector<double> x{0, 1, 2, 10, 11, 12};
-  cairn::DensityMstClusterer clusterer({.C1 = 1, .K1 = 0, .L1 = inf, .C2 = 1, .K2 = 0, .L2 = inf, .min_members = 0});
+  cairn::DensityMstClusterer<cairn::Euclidean, cairn::InverseSum> clusterer(
+      {.C1 = 1,
+       .K1 = 0,
+       .L1 = inf,
+       .C2 = 1,
+       .K2 = 0,
+       .L2 = inf,
+       .min_members = 0,
+       .density = cairn::DensityKind::inverse_sum,
+       .selection = cairn::DensityMstSelection::rules});
   const auto& c = clusterer.fit(Eigen::Map<const Eigen::MatrixXd>(x.data(), 6, 1));  // 6 points, d = 1
   const auto& tree = clusterer.tree();
   CHECK(tree.order == std::vector<std::size_t>{2, 3, 1, 4, 0, 5});
@@ -250,4 +282,112 @@ TEST_CASE("DensityMstClusterer on a 1-D set whose tree is computed by hand", "[d
   CHECK(c.passes_run == 2);
   CHECK(c.clusters[1].last_pass == 2);
   CHECK(c.clusters[1].length_mean == 1.0);
+}
+
+// The defaults: the stability selection (Campello, Moulavi & Sander 2013, excess of mass) on the tree's edge lengths,
+// log scale, with clusters of at least min_members points, on the sum-inverse tree; the paper preset keeps the rules.
+TEST_CASE("DensityMstParameters: the defaults and the paper preset", "[density_mst][defaults]") {
+  constexpr cairn::DensityMstParameters d{};
+  CHECK(d.selection == cairn::DensityMstSelection::stability);
+  CHECK(d.min_members == 15.0);
+  CHECK(d.density == cairn::DensityKind::sum_inverse);
+  constexpr auto p = cairn::DensityMstParameters::paper();
+  CHECK(p.selection == cairn::DensityMstSelection::rules);
+  CHECK(p.C1 == 1.5);
+  CHECK(p.K1 == 1.0);
+  CHECK(p.L1 == inf);
+  CHECK(p.C2 == 4.0);
+  CHECK(p.K2 == 0.5);
+  CHECK(p.L2 == inf);
+  CHECK(p.min_members == 10.0);
+  CHECK(p.passes == 2);
+  CHECK(p.density == cairn::DensityKind::inverse_sum);
+  CHECK(std::string(cairn::to_string(cairn::DensityMstSelection::stability)) == "stability");
+  CHECK(cairn::parse_density_mst_selection("rules") == cairn::DensityMstSelection::rules);
+  CHECK(cairn::parse_density_mst_selection("stability") == cairn::DensityMstSelection::stability);
+}
+
+TEST_CASE("lib.cluster.parse_density_mst_selection.unknown: an unknown name is rejected with the name",
+          "[reliability][density_mst]") {
+  CHECK_THROWS_WITH(cairn::parse_density_mst_selection("eom"),
+                    "cairn::parse_density_mst_selection: selection = eom: must be rules or stability");
+}
+
+TEST_CASE("lib.cluster.validate.selection: a selection that is no enumerator is rejected",
+          "[reliability][density_mst]") {
+  cairn::DensityMstParameters p;
+  p.selection = static_cast<cairn::DensityMstSelection>(7);
+  CHECK_THROWS_WITH(cairn::validate(p), "cairn::validate: parameters.selection = 7: is not a DensityMstSelection");
+}
+
+namespace {
+
+// Tree C (12 nodes, node index = density rank): two stars of five, centres 0 and 5, edges of length 1 (or 2 in the
+// second star), joined by the edge 5 → 0 of length 10; node 10 hangs from node 4 at length 3 and node 11 from
+// node 10 at length 1.
+//   0 ← 1, 2, 3, 4 (length 1);  4 ← 10 (3);  10 ← 11 (1);  0 ← 5 (10);  5 ← 6, 7, 8, 9 (length 2)
+cairn::DensityTree tree_c(double scale = 1.0) {
+  std::vector<double> l{0, 1, 1, 1, 1, 10, 2, 2, 2, 2, 3, 1};
+  for (auto& v : l) v *= scale;
+  return hand_tree({none, 0, 0, 0, 0, 0, 5, 5, 5, 5, 4, 10}, l, identity_order(12));
+}
+
+}  // namespace
+
+TEST_CASE("prune, stability selection: two groups joined by a long edge", "[density_mst][prune][stability]") {
+  // Single linkage on the edges with min_members = 4, λ = −log l. The top edge (10) splits {0..4, 10, 11} (7
+  // nodes) from {5..9} (5 nodes): both ≥ 4, two clusters born at λ = −log 10; the whole tree's stability is 0
+  // (it is born at its longest edge and splits there). Cluster A = {0..4, 10, 11}: at the edge of length 3 the side
+  // {10, 11} (2 < 4) falls out, 2·(−log 3 + log 10); at length 1 everything else leaves: 5·log 10. Cluster B:
+  // 5 nodes leave at length 2: 5·(log 10 − log 2). Both have no cluster-sized children, so both are selected
+  // (A + B > 0): the edge 5 → 0 is cut, and {10, 11} stay with A, the component they hang from.
+  const auto tree = tree_c();
+  cairn::DensityMstParameters p;
+  p.min_members = 4;
+  const auto c = cairn::prune(tree, p);
+  CHECK(c.cluster_count == 2);
+  CHECK(c.labels == std::vector<std::size_t>{0, 0, 0, 0, 0, 1, 1, 1, 1, 1, 0, 0});
+  CHECK(c.cut_pass == std::vector<int>{0, 0, 0, 0, 0, 1, 0, 0, 0, 0, 0, 0});
+  CHECK(c.roots == std::vector<std::size_t>{0, 5});
+  CHECK(c.passes_run == 1);
+  // Statistics of each cluster's own component; hard length = the edge that separated it (+inf for the root's).
+  CHECK(c.clusters[0].size == 7);
+  CHECK(c.clusters[1].size == 5);
+  CHECK(c.clusters[1].hard_length == 10.0);
+  CHECK(c.clusters[0].hard_length == inf);
+  CHECK(c.clusters[1].length_mean == 2.0);
+  CHECK(c.clusters[0].length_mean == Approx(8.0 / 6.0));
+  CHECK(c.clusters[1].size_threshold == 4.0);
+  // min_members = 6: B (5) is too small to be a cluster, it falls out at the top edge and the tree is one cluster.
+  p.min_members = 6;
+  CHECK(cairn::prune(tree, p).cluster_count == 1);
+  // min_members = 2: {10, 11} is cluster-sized. Within A the edge of length 3 splits {10, 11} from {0..4}, both
+  // born at −log 3: {0..4} leaves at length 1: 5·log 3, {10, 11} at length 1: 2·log 3; A itself:
+  // 7·(log 10 − log 3) = 8.43 > 7·log 3 = 7.69, so A is kept whole.
+  p.min_members = 2;
+  CHECK(cairn::prune(tree, p).labels == c.labels);
+}
+
+TEST_CASE("prune, stability selection: scale-free, and one cluster for one group", "[density_mst][prune][stability]") {
+  cairn::DensityMstParameters p;
+  p.min_members = 4;
+  const auto reference = cairn::prune(tree_c(), p);
+  for (const double scale : {1e-6, 0.37, 1.0, 42.0, 1e9}) {
+    INFO("scale " << scale);
+    CHECK(cairn::prune(tree_c(scale), p).labels == reference.labels);
+  }
+  // A star of ten edges of length 1 with one far point (length 10): the far point falls out (1 < 4) at the top,
+  // the whole tree is then the only cluster and is selected: nothing is cut, the far point stays in it.
+  std::vector<std::size_t> parent(11, 0);
+  parent[0] = none;
+  std::vector<double> length(11, 1.0);
+  length[0] = 0;
+  length[10] = 10;
+  const auto star = cairn::prune(hand_tree(parent, length, identity_order(11)), p);
+  CHECK(star.cluster_count == 1);
+  CHECK(star.clusters[0].hard_length == inf);
+  // Duplicate points (edges of length 0) count as half the smallest positive length; all zero: one cluster.
+  std::fill(length.begin() + 1, length.end(), 0.0);
+  CHECK(cairn::prune(hand_tree(parent, length, identity_order(11)), p).cluster_count == 1);
+  CHECK(cairn::prune(hand_tree({none}, {0}, {0}), p).cluster_count == 1);
 }

@@ -212,7 +212,7 @@ TEST_CASE("evaluate_density_mst_parameters: hand-checkable extremes", "[train]")
   const auto scenes = cairn::make_density_mst_training_scenes(data.scenes, data.counts);
 
   // Never cut: one cluster per scene; mean |1 − k| = (0 + 1 + 2 + 3) / 4.
-  cairn::DensityMstParameters never;
+  cairn::DensityMstParameters never = cairn::DensityMstParameters::paper();
   never.C1 = never.C2 = 1e9;
   never.L1 = never.L2 = cairn::DensityMstParameters::no_limit;
   const auto one_cluster = cairn::evaluate_density_mst_parameters(scenes, never);
@@ -277,7 +277,7 @@ TEST_CASE("train_density_mst searches L up to +inf and keeps the parameters insi
     CHECK(r.parameters.L2 >= 12.0);
     // With one evaluation, a start point at L = 1 comes out at the bound.
     bounded.max_evaluations = 1;
-    cairn::DensityMstParameters start;
+    cairn::DensityMstParameters start = cairn::DensityMstParameters::paper();
     start.C1 = start.C2 = 1.5;
     start.K1 = start.K2 = 0.25;
     start.min_members = 3.0;
@@ -293,7 +293,7 @@ TEST_CASE("train_density_mst searches L up to +inf and keeps the parameters insi
     // With only one evaluation allowed the result is the start point itself, mapped into the box.
     auto one = options;
     one.max_evaluations = 1;
-    cairn::DensityMstParameters start;
+    cairn::DensityMstParameters start = cairn::DensityMstParameters::paper();
     start.C1 = 1.5;
     start.K1 = 0.25;
     start.C2 = 1.25;
@@ -434,7 +434,7 @@ TEST_CASE("train_density_mst, DensityMstTrainingScenes and make_density_mst_trai
   options.initial = bad_start;
   CHECK_THROWS_WITH(cairn::train_density_mst(training, options), Catch::Contains("parameters.C1 = inf"));
   // The start point's passes and density are not trained: a start point that disagrees is rejected.
-  cairn::DensityMstParameters three_passes;
+  cairn::DensityMstParameters three_passes = cairn::DensityMstParameters::paper();
   three_passes.passes = 3;
   options.initial = three_passes;
   CHECK(cairn::testing::invalid_input_message([&] { cairn::train_density_mst(training, options); }) ==

@@ -1,8 +1,9 @@
 // Pruning the density tree into clusters, after Mundhenk et al. 2004 (§2.2, eq. 1.3): soft rules (edge length
 // against the component's mean and standard deviation; cluster size against the spread of subtree sizes) and hard
-// rules (maximum edge length, minimum members), in passes with per-component statistics. The parameters, their
-// validation, the results (DensityMstClustering), cairn::prune and cairn::summarize. The clusterer object that
-// builds the tree, prunes it and places new points is in density_mst_clusterer.hpp.
+// rules (maximum edge length, minimum members), in passes with per-component statistics — or, the default, the
+// tree's edges cut where the excess-of-mass stability of Campello et al. 2013 (HDBSCAN) selects clusters. The
+// parameters, their validation, the results (DensityMstClustering), cairn::prune and cairn::summarize. The clusterer
+// object that builds the tree, prunes it and places new points is in density_mst_clusterer.hpp.
 #pragma once
 
 #include <algorithm>
@@ -46,16 +47,40 @@ enum class DensityKind {
   detail::throw_invalid(function, "density", std::string(name), "must be inverse_sum or sum_inverse");
 }
 
-/// The seven trainable parameters of the paper (§2.2–2.3), the number of passes and the density policy.
+/// How prune() chooses the edges it cuts.
+enum class DensityMstSelection {
+  rules,      // the paper's rules (Mundhenk et al. 2004, §2.2, eq. 1.3) in passes: C1, K1, L1, C2, K2, L2, min_members
+  stability,  // the excess-of-mass selection of Campello et al. 2013 over the tree's edge lengths (log scale),
+              // clusters of at least min_members points; C, K, L and passes are not used
+};
+
+/// "rules" or "stability".
+[[nodiscard]] inline const char* to_string(DensityMstSelection selection) noexcept {
+  return selection == DensityMstSelection::stability ? "stability" : "rules";
+}
+
+/// Parses "rules" / "stability"; throws cairn::invalid_input naming `function` otherwise.
+[[nodiscard]] inline DensityMstSelection parse_density_mst_selection(
+    std::string_view name, std::string_view function = "cairn::parse_density_mst_selection") {
+  if (name == "rules") return DensityMstSelection::rules;
+  if (name == "stability") return DensityMstSelection::stability;
+  detail::throw_invalid(function, "selection", std::string(name), "must be rules or stability");
+}
+
+/// The seven trainable parameters of the paper (§2.2–2.3), the number of passes and the density policy, and the
+/// selection that uses them.
 /// Pass 1 uses (C1, K1, L1), pass 2 and any later pass (C2, K2, L2); min_members applies to every pass.
 /// An edge i → parent(i) of component c is cut iff
 ///   l_i > L   or   ( l_i − μ_l > C·σ_l   and   s(i) ≥ max(min_members, μ_D + K·σ_D) ),
 /// where μ_l, σ_l are the mean and population s.d. of c's edge lengths, μ_D, σ_D those of the subtree sizes
 /// inside c, and s(i) the size of the cluster the cut would make (see prune()).
-/// The paper reports no values; the defaults were chosen by a grid search on synthetic scenes of 300 features in
-/// 14 dimensions with 1–8 objects (scripts/make_scene_data.py; docs/density_mst.md): train for your data.
+/// The rules' values are the paper's family with values from a grid search on synthetic scenes of 300 features in
+/// 14 dimensions with 1–8 objects (scripts/make_scene_data.py; docs/density_mst.md): paper() selects them.
+/// The defaults — selection = stability, min_members = 15, density = sum_inverse — were chosen on a generated family
+/// of Gaussian mixtures (bench/peers/hdbscan_family.py) and measured against HDBSCAN (docs/density_mst.md,
+/// "Defaults"); with them the rule members (C, K, L, passes) are not used.
 /// Valid: C, K finite (any sign); L ≥ 0 or +∞ (+∞ disables the hard cut); min_members finite and ≥ 0;
-/// passes ≥ 1.
+/// passes ≥ 1; selection and density one of their enumerators.
 struct DensityMstParameters {
   static constexpr double no_limit = std::numeric_limits<double>::infinity();
 
@@ -65,13 +90,16 @@ struct DensityMstParameters {
   double C2 = 4.0;            // pass 2+ soft length, with each pass-1 cluster's own statistics
   double K2 = 0.5;            // pass 2+ soft size
   double L2 = no_limit;       // pass 2+ hard length
-  double min_members = 10.0;  // hard size: a soft cut needs s ≥ min_members ("clusters must have a minimum number")
+  double min_members = 15.0;  // rules: a soft cut needs s ≥ min_members ("clusters must have a minimum number");
+                              // stability: the smallest cluster (HDBSCAN's min_cluster_size)
   int passes = 2;             // the paper: "a second pass seemed very helpful but a third pass was extraneous"
-  DensityKind density = DensityKind::inverse_sum;  // the tree's density: make_density_tree, training; checked
+  DensityKind density = DensityKind::sum_inverse;  // the tree's density: make_density_tree, training; checked
                                                    // against the policy of a DensityMstClusterer
+  DensityMstSelection selection = DensityMstSelection::stability;  // how prune() cuts (see DensityMstSelection)
 
-  /// The parameters this library has shipped with the rule of Mundhenk et al. 2004 (the grid-searched values
-  /// above), by name: results and tests pinned to that behaviour use paper(), whatever the defaults become. O(1).
+  /// The rules of Mundhenk et al. 2004 with the values this library shipped as its defaults until the stability
+  /// selection replaced them (C1 = 1.5, K1 = 1, C2 = 4, K2 = 0.5, min_members = 10, 2 passes, L1 = L2 = +∞, the
+  /// paper's density eq. 1.1), by name: results and tests pinned to that behaviour use paper(). O(1).
   static constexpr DensityMstParameters paper() {
     DensityMstParameters p;
     p.C1 = 1.5;
@@ -83,6 +111,7 @@ struct DensityMstParameters {
     p.min_members = 10.0;
     p.passes = 2;
     p.density = DensityKind::inverse_sum;
+    p.selection = DensityMstSelection::rules;
     return p;
   }
 };
@@ -113,6 +142,10 @@ inline void validate(const DensityMstParameters& parameters, std::string_view fu
   if (p.passes < 1) throw_invalid_input(function, "parameters.passes", p.passes, "must be >= 1");
   if (p.density != DensityKind::inverse_sum && p.density != DensityKind::sum_inverse) {
     throw_invalid_input(function, "parameters.density", static_cast<int>(p.density), "is not a DensityKind");
+  }
+  if (p.selection != DensityMstSelection::rules && p.selection != DensityMstSelection::stability) {
+    throw_invalid_input(function, "parameters.selection", static_cast<int>(p.selection),
+                        "is not a DensityMstSelection");
   }
 }
 
@@ -184,10 +217,14 @@ class DensityMstPruner {
     prepare(tree, false);
     run(p, out);
   }
-  /// Prunes the prepared tree with `p` (assumed valid: see cairn::validate). O(n) per pass.
-  /// Centroids are left empty.
+  /// Prunes the prepared tree with `p` (assumed valid: see cairn::validate). O(n) per pass with the rules,
+  /// O(n log n) with the stability selection. Centroids are left empty.
   void run(const DensityMstParameters& p, DensityMstClustering& out) {
-    engine_.run({p.C1, p.K1, p.L1}, {p.C2, p.K2, p.L2}, p.min_members, p.passes);
+    if (p.selection == DensityMstSelection::stability) {
+      engine_.run_stability(p.min_members);
+    } else {
+      engine_.run({p.C1, p.K1, p.L1}, {p.C2, p.K2, p.L2}, p.min_members, p.passes);
+    }
     const std::size_t n = engine_.size();
     out.labels.resize(n);
     out.cut_pass.resize(n);
@@ -219,13 +256,21 @@ class DensityMstPruner {
 
 }  // namespace detail
 
-/// Prunes a density tree into clusters with the rules of Mundhenk et al. 2004, §2.2 (eq. 1.3 and the size rules).
+/// Prunes a density tree into clusters, as parameters.selection says.
+/// stability (the default): the tree's edges, cut from the longest down, make a hierarchy of groups; groups of at
+/// least min_members nodes are clusters; the excess-of-mass selection of Campello, Moulavi & Sander 2013 (§3.3)
+/// picks the clusters with the largest summed stability (each node's −log length level of leaving the cluster minus
+/// the cluster's birth level), the whole tree included (then one cluster); the edges that separate them are cut
+/// (cut_pass = 1; passes_run = 1). Every point gets a cluster: points that fall out of a cluster below min_members
+/// stay with the component they hang from. Scale-free: scaling the data does not change the result.
+/// rules: the rules of Mundhenk et al. 2004, §2.2 (eq. 1.3 and the size rules).
 /// Pass 1 prunes the whole tree with (C1, K1, L1); pass k ≥ 2 prunes every component left by pass k−1 with its
 /// own statistics and (C2, K2, L2). Within a pass the non-root nodes of a component are visited children first
 /// with running sizes s(i) = 1 + Σ s(k) over i's children k that were not cut (any children-first order gives
 /// the same cuts, since a decision depends only on the node's descendants). Labels follow the roots, densest first.
 /// Needs only tree.parent, tree.order and tree.edge_length (not the points).
-/// Complexity: O(n) time and memory per pass. Throws cairn::invalid_input for invalid parameters or a tree whose
+/// Complexity: rules O(n) time and memory per pass; stability O(n log n) time, O(n) memory.
+/// Throws cairn::invalid_input for invalid parameters or a tree whose
 /// vectors are inconsistent (sizes, order not a permutation, a parent after its child in order, bad lengths).
 [[nodiscard]] inline DensityMstClustering prune(const DensityTree& tree, const DensityMstParameters& parameters) {
   validate(parameters, "cairn::prune");

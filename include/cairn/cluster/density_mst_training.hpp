@@ -155,7 +155,8 @@ struct DensityMstTrainingOptions {
   std::size_t initial_samples = 48;    // Latin-hypercube design points tried before the first simplex
   double target_error = 0.0;           // stop as soon as the best error is at most this
   int passes = 2;                      // pruning passes (not trained; the paper: 2)
-  /// An extra start point, scored first (default: DensityMstParameters{} with `passes` and the scenes' density).
+  /// An extra start point, scored first (default: DensityMstParameters::paper() with `passes` and the scenes'
+  /// density). Training searches the rules (DensityMstSelection::rules), whatever the start's selection.
   /// Values outside the bounds are moved to the nearest bound. Its passes must equal `passes` and its density
   /// the training scenes' density: neither is trained, and a disagreement is rejected, not overwritten.
   std::optional<DensityMstParameters> initial{};
@@ -375,7 +376,7 @@ inline DensityMstTrainingScore evaluate_density_mst_parameters(const DensityMstT
 /// The objective — mean |clusters − expected| or 1 − mean ARI — is piecewise constant in the parameters, so the
 /// search is derivative-free (cairn::nelder_mead): the parameters live in the unit cube [0, 1]^7 (C and K linear
 /// in their bounds, L as ℓ/L so that 0 means L = +∞, min_members log-uniform); the start point (options.initial,
-/// or the default parameters) and a seeded Latin hypercube of options.initial_samples points are scored first;
+/// or DensityMstParameters::paper()) and a seeded Latin hypercube of options.initial_samples points are scored first;
 /// then Nelder–Mead runs (adaptive coefficients, points clamped to the cube, ties accepted so that a simplex
 /// walks across plateaus) alternate between restarts at the best point with shrinking random simplices (edges
 /// 0.25, 0.1, 0.04) and starts at the next-best design points, each run ending when its best stalls for 84
@@ -401,7 +402,7 @@ inline DensityMstTrainingResult train_density_mst(const DensityMstTrainingScenes
                           std::string("must equal training.density() = ") + to_string(training.density()));
   }
   const detail::DensityMstParameterMap map = detail::density_mst_parameter_map(function, training, options);
-  DensityMstParameters start;
+  DensityMstParameters start = DensityMstParameters::paper();  // the rules' values, whatever the defaults are
   start.passes = options.passes;
   start.density = training.density();
   if (options.initial) {

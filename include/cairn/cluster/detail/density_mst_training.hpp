@@ -170,6 +170,7 @@ struct DensityMstParameterMap {
     p.min_members = members(z[6]);
     p.passes = passes;
     p.density = density;
+    p.selection = DensityMstSelection::rules;  // training searches the paper's rules
     return p;
   }
   /// The coordinates of p, clamped into the cube (parameters outside the bounds map to the nearest face).

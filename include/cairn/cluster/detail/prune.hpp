@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "cairn/cluster/density_tree.hpp"
+#include "cairn/cluster/detail/stability_cut.hpp"
 #include "cairn/core/error.hpp"
 
 namespace cairn::detail {
@@ -165,39 +166,8 @@ class TreePruner {
           if (cut[q] == 0) size[parent[q]] += size[q];
         }
       }
-      stats_.assign(m, Statistics{});
-      Statistics* stats = stats_.data();
-      // Means, then squared deviations (two sweeps: no cancellation), run by run: a run is a stretch of the
-      // layout inside one component, and only its first node can be the component's root.
-      const std::size_t runs = runs_.size() - 1;
-      for (std::size_t j = 0; j < runs; ++j) {
-        const std::size_t a = runs_[j], b = runs_[j + 1];
-        const std::size_t skip = (a == 0 || cut[a] != 0) ? 1 : 0;  // the root has no edge in its component
-        Statistics& st = stats[component[a]];
-        st.nodes += static_cast<double>(b - a);
-        st.edges += static_cast<double>(b - a - skip);
-        st.size_sum += static_cast<double>(sum_sizes(size + a, b - a));
-        st.length_sum += sum_lengths(length + a + skip, b - a - skip);
-      }
-      for (std::uint32_t c = 0; c < m; ++c) {
-        Statistics& st = stats[c];
-        st.size_mean = st.size_sum / st.nodes;
-        st.length_mean = st.edges > 0.0 ? st.length_sum / st.edges : 0.0;
-      }
-      for (std::size_t j = 0; j < runs; ++j) {
-        const std::size_t a = runs_[j], b = runs_[j + 1];
-        const std::size_t skip = (a == 0 || cut[a] != 0) ? 1 : 0;
-        Statistics& st = stats[component[a]];
-        st.size_square += size_square_deviations(size + a, b - a, st.size_mean);
-        st.length_square += length_square_deviations(length + a + skip, b - a - skip, st.length_mean);
-      }
-      for (std::uint32_t c = 0; c < m; ++c) {
-        Statistics& s = stats[c];
-        s.size_sd = std::sqrt(s.size_square / s.nodes);
-        s.length_sd = s.edges > 0.0 ? std::sqrt(s.length_square / s.edges) : 0.0;
-        s.length_limit = C * s.length_sd;
-        s.size_threshold = std::max(min_members, s.size_mean + K * s.size_sd);
-      }
+      compute_statistics(m, C, K, min_members);
+      const Statistics* stats = stats_.data();
       // The cuts, children first, with running sizes s(i) = 1 + Σ s(children not cut).
       std::fill(size, size + n, 1u);
       bool any_cut = false;
@@ -216,6 +186,99 @@ class TreePruner {
       last_rule_ = rule;
       if (!any_cut && pass >= 2) break;
     }
+    finish(false, 0.0);
+  }
+
+  /// Prunes the prepared tree with the stability selection (stability_cut.hpp) and clusters of at least
+  /// `min_size` nodes. The clusters' statistics are those of their own components (as after a last pass), with
+  /// soft_length = +∞ (no soft rule) and hard_length = the length of the edge that separated the cluster (+∞ for
+  /// the cluster of the tree's root). O(n log n).
+  void run_stability(double min_size) {
+    const std::size_t n = n_;
+    component_.resize(n);
+    work_.resize(n);
+    clusters_.clear();
+    passes_run_ = 0;
+    if (n == 0) {
+      cut_.clear();
+      return;
+    }
+    stability_cut(n, parent_.data(), length_.data(), node_rank_.data(), min_size, cut_);
+    const std::uint32_t m = label_components(cut_.data(), component_.data());
+    std::uint32_t* size = work_.data();
+    std::fill(size, size + n, 1u);
+    for (std::size_t q = n; q-- > 1;) {
+      if (cut_[q] == 0) size[parent_[q]] += size[q];
+    }
+    compute_statistics(m, std::numeric_limits<double>::infinity(), 0.0, min_size);
+    passes_run_ = 1;
+    last_rule_ = {std::numeric_limits<double>::infinity(), 0.0, std::numeric_limits<double>::infinity()};
+    finish(true, min_size);
+  }
+
+  /// After run(): passes run, clusters by label (densest root first), and per-node labels and cut passes.
+  [[nodiscard]] int passes_run() const noexcept { return passes_run_; }
+  [[nodiscard]] const std::vector<PrunedCluster>& clusters() const noexcept { return clusters_; }
+  /// Writes the label and the cut pass of every node (arrays indexed by node). O(n).
+  void write(std::size_t* labels, int* cut_pass) const {
+    const std::uint32_t* label = work_.data();
+    for (std::size_t q = 0; q < n_; ++q) {
+      const std::uint32_t v = node_[q];
+      labels[v] = label[q];
+      cut_pass[v] = cut_[q];
+    }
+  }
+
+ private:
+  // stats_ for the m components of component_ (sizes inside the components in work_), with the rule's C and K.
+  void compute_statistics(std::uint32_t m, double C, double K, double min_members) {
+    const double* length = length_.data();
+    const std::int32_t* cut = cut_.data();
+    const std::uint32_t* component = component_.data();
+    const std::uint32_t* size = work_.data();
+    stats_.assign(m, Statistics{});
+    Statistics* stats = stats_.data();
+    // Means, then squared deviations (two sweeps: no cancellation), run by run: a run is a stretch of the
+    // layout inside one component, and only its first node can be the component's root.
+    const std::size_t runs = runs_.size() - 1;
+    for (std::size_t j = 0; j < runs; ++j) {
+      const std::size_t a = runs_[j], b = runs_[j + 1];
+      const std::size_t skip = (a == 0 || cut[a] != 0) ? 1 : 0;  // the root has no edge in its component
+      Statistics& st = stats[component[a]];
+      st.nodes += static_cast<double>(b - a);
+      st.edges += static_cast<double>(b - a - skip);
+      st.size_sum += static_cast<double>(sum_sizes(size + a, b - a));
+      st.length_sum += sum_lengths(length + a + skip, b - a - skip);
+    }
+    for (std::uint32_t c = 0; c < m; ++c) {
+      Statistics& st = stats[c];
+      st.size_mean = st.size_sum / st.nodes;
+      st.length_mean = st.edges > 0.0 ? st.length_sum / st.edges : 0.0;
+    }
+    for (std::size_t j = 0; j < runs; ++j) {
+      const std::size_t a = runs_[j], b = runs_[j + 1];
+      const std::size_t skip = (a == 0 || cut[a] != 0) ? 1 : 0;
+      Statistics& st = stats[component[a]];
+      st.size_square += size_square_deviations(size + a, b - a, st.size_mean);
+      st.length_square += length_square_deviations(length + a + skip, b - a - skip, st.length_mean);
+    }
+    for (std::uint32_t c = 0; c < m; ++c) {
+      Statistics& s = stats[c];
+      s.size_sd = std::sqrt(s.size_square / s.nodes);
+      s.length_sd = s.edges > 0.0 ? std::sqrt(s.length_square / s.edges) : 0.0;
+      s.length_limit = C * s.length_sd;
+      s.size_threshold = std::max(min_members, s.size_mean + K * s.size_sd);
+    }
+  }
+
+  // Labels and clusters from cut_ and the statistics of the last components (stats_ by component_). With
+  // `stability`, a cluster's hard length is the length of its root's cut edge (+∞ for the tree's root) and its
+  // size threshold `min_size`.
+  void finish(bool stability, double min_size) {
+    const std::size_t n = n_;
+    const std::uint32_t* parent = parent_.data();
+    const std::int32_t* cut = cut_.data();
+    const std::uint32_t* component = component_.data();
     // Final clusters: component ids in preorder of their roots, renumbered by the roots' density ranks.
     std::uint32_t* final_component = work_.data();
     std::uint32_t k = 0;
@@ -247,8 +310,9 @@ class TreePruner {
       out.length_mean = s.length_mean;
       out.length_sd = s.length_sd;
       out.soft_length = last_rule_.soft_length;
-      out.hard_length = last_rule_.hard_length;
-      out.size_threshold = s.size_threshold;
+      out.hard_length =
+          stability ? (q == 0 ? std::numeric_limits<double>::infinity() : length_[q]) : last_rule_.hard_length;
+      out.size_threshold = stability ? min_size : s.size_threshold;
       ++label;
     }
     for (std::size_t q = 0; q < n; ++q) {
@@ -257,20 +321,6 @@ class TreePruner {
     }
   }
 
-  /// After run(): passes run, clusters by label (densest root first), and per-node labels and cut passes.
-  [[nodiscard]] int passes_run() const noexcept { return passes_run_; }
-  [[nodiscard]] const std::vector<PrunedCluster>& clusters() const noexcept { return clusters_; }
-  /// Writes the label and the cut pass of every node (arrays indexed by node). O(n).
-  void write(std::size_t* labels, int* cut_pass) const {
-    const std::uint32_t* label = work_.data();
-    for (std::size_t q = 0; q < n_; ++q) {
-      const std::uint32_t v = node_[q];
-      labels[v] = label[q];
-      cut_pass[v] = cut_[q];
-    }
-  }
-
- private:
   struct Statistics {
     double nodes = 0, edges = 0, size_sum = 0, length_sum = 0, size_square = 0, length_square = 0;
     double size_mean = 0, length_mean = 0, size_sd = 0, length_sd = 0, length_limit = 0, size_threshold = 0;
