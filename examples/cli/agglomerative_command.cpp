@@ -88,12 +88,13 @@ void run_agglomerative(const AgglomerativeCliOptions& o) {
     cairn::throw_invalid_input(command, "--threshold/--clusters", "give exactly one of them");
   }
   const auto linkage = cairn::parse_linkage(o.linkage);
-  const auto table = cairn::cli::load_table(o.input);
+  cairn::io::CsvOptions csv;
+  csv.skipped_columns = o.exclude;  // excluded columns may hold text: they are not read
+  const auto table = cairn::cli::load_table(o.input, csv, cairn::cli::named_columns(o.exclude, "--exclude"));
   cairn::cli::check_output_path(o.output, "--output");
   cairn::cli::check_output_path(o.dendrogram, "--dendrogram");
   cairn::cli::check_output_path(o.plot, "--plot");
-  std::vector<std::size_t> excluded;
-  for (const auto& name : o.exclude) excluded.push_back(table.column(name));
+  const auto excluded = cairn::cli::column_indices(table, o.exclude, "--exclude");
   const Matrix x = excluded.empty() ? table.matrix() : table.columns_except(excluded);
   if (o.clusters && (*o.clusters == 0 || *o.clusters > static_cast<std::size_t>(x.rows()))) {
     cairn::throw_invalid_input(command, "--clusters", *o.clusters,
@@ -134,11 +135,17 @@ void run_agglomerative(const AgglomerativeCliOptions& o) {
   std::vector<std::size_t> count(k, 0);
   for (const auto l : labels) ++count[l];
   for (const auto c : count) sizes.push_back(c);
-  nlohmann::json summary{{"input", o.input}, {"points", x.rows()}, {"dimension", x.cols()}, {"linkage", o.linkage},
-                         {"clusters", k},    {"sizes", sizes},     {"seconds", seconds}};
+  nlohmann::json summary{{"input", o.input},
+                         {"points", x.rows()},
+                         {"dimension", x.cols()},
+                         {"linkage", o.linkage},
+                         {"clusters", k},
+                         {"sizes", sizes},
+                         {"seconds", cairn::cli::seconds_json(seconds)}};
   if (o.threshold) summary["threshold"] = *o.threshold;
   if (!d.merges.empty()) summary["highest_merge"] = d.merges.back().height;
-  cairn::cli::print_json(summary);
+  // With the labels on stdout (--output -), the summary goes to stderr so that the CSV stays clean.
+  cairn::cli::print_summary(summary, o.output == "-");
 }
 
 const cairn::cli::RegisterCommand registration{
@@ -148,17 +155,16 @@ const cairn::cli::RegisterCommand registration{
           "agglomerative",
           "Hierarchical clustering (single, complete, average, Ward linkage) as SciPy's linkage; flat clusters by "
           "--threshold or --clusters; prints a JSON summary");
-      cmd->add_option("--input", o->input, "CSV of points, one row per point (header optional)")->required();
-      cmd->add_option("--exclude", o->exclude, "Columns to leave out (names or 0-based numbers)")->delimiter(',');
+      cairn::cli::add_input(cmd, o->input, "CSV of points, one row per point (header optional)");
+      cairn::cli::add_exclude(cmd, o->exclude);
       cmd->add_option("--linkage", o->linkage, "single, complete, average or ward")->capture_default_str();
       cmd->add_option("--threshold", o->threshold,
                       "Keep every merge at height <= T (SciPy's fcluster criterion 'distance')");
       cmd->add_option("--clusters", o->clusters, "Exactly K clusters: undo the last K - 1 merges");
       cmd->add_option("--dendrogram", o->dendrogram, "CSV file a,b,height,size (SciPy's linkage matrix)");
-      cmd->add_option("--output", o->output, "CSV file index,label");
+      cairn::cli::add_output(cmd, o->output, "CSV file index,label");
       cmd->add_option("--plot", o->plot, "SVG file: the dendrogram, with the cut");
-      cmd->add_option("--threads", o->threads, "Threads for the distances (0 = all; results do not depend on it)")
-          ->check(CLI::NonNegativeNumber);
+      cairn::cli::add_threads(cmd, o->threads, "Threads for the distances (0 = all; results do not depend on it)");
       cmd->callback([o] { run_agglomerative(*o); });
     }};
 

@@ -17,6 +17,7 @@
 #include <cairn/cluster/density_mst_clusterer.hpp>
 #include <cairn/core/error.hpp>
 #include <cairn/io.hpp>
+#include <cairn/measure/pair_counting.hpp>
 
 #include "cli_support.hpp"
 #include "density_mst_json.hpp"
@@ -58,8 +59,7 @@ cairn::DensityTree build_tree(const Matrix& x, cairn::DensityKind kind, Precisio
 
 /// The point matrix of a table: every column except those named in `exclude` (names or 0-based numbers).
 Matrix feature_matrix(const cairn::io::CsvTable& table, const std::vector<std::string>& exclude) {
-  std::vector<std::size_t> excluded;
-  for (const auto& name : exclude) excluded.push_back(table.column(name));
+  const std::vector<std::size_t> excluded = cairn::cli::column_indices(table, exclude, "--exclude");
   if (excluded.empty()) return table.matrix();
   return table.columns_except(excluded);
 }
@@ -132,7 +132,9 @@ struct TreeOptions {
 void run_tree(const TreeOptions& o) {
   const auto kind = cairn::parse_density_kind(o.density, "cairn tree");
   const auto precision = parse_precision(o.precision, "cairn tree");
-  const auto table = cairn::cli::load_table(o.input);
+  cairn::io::CsvOptions csv;
+  csv.skipped_columns = o.exclude;  // excluded columns may hold text: they are not read
+  const auto table = cairn::cli::load_table(o.input, csv, cairn::cli::named_columns(o.exclude, "--exclude"));
   cairn::cli::check_output_path(o.output, "--output");
   const Matrix x = feature_matrix(table, o.exclude);
   const auto tree = build_tree(x, kind, precision, o.threads, "cairn tree");
@@ -157,11 +159,21 @@ struct ClusterOptions {
   std::string output;
   std::string plot;
   int threads = 0;
+  bool standardize = false;
+  std::string truth;
+  std::string preset = "default";
 };
 
 cairn::DensityMstParameters cluster_parameters(const ClusterOptions& o) {
   cairn::DensityMstParameters p;
-  if (!o.params.empty()) p = cairn::cli::read_density_mst_parameters(o.params);
+  if (o.preset == "paper") {
+    p = cairn::DensityMstParameters::paper();
+  } else if (o.preset != "default") {
+    cairn::throw_invalid_input(cairn::cli::command(), "--preset",
+                               "\"" + cairn::cli::escape_for_message(o.preset) + "\"",
+                               "must be default or paper" + cairn::cli::did_you_mean(o.preset, {"default", "paper"}));
+  }
+  if (!o.params.empty()) p = cairn::cli::read_density_mst_parameters(o.params, p);
   const auto set = [](const std::string& text, double& target, const char* flag) {
     if (!text.empty()) target = cairn::cli::parse_double_or_inf(text, flag);
   };
@@ -178,13 +190,45 @@ cairn::DensityMstParameters cluster_parameters(const ClusterOptions& o) {
   return p;
 }
 
+/// Z-scores every column of `x` in place (population standard deviation, as scikit-learn's StandardScaler); a
+/// constant column becomes 0. Returns the names of the constant columns.
+std::vector<std::size_t> standardize_columns(Matrix& x) {
+  std::vector<std::size_t> constant;
+  const double n = static_cast<double>(x.rows());
+  for (Eigen::Index k = 0; k < x.cols(); ++k) {
+    const double mean = x.col(k).sum() / n;
+    const double variance = (x.col(k).array() - mean).square().sum() / n;
+    const double sd = std::sqrt(variance);
+    if (!(sd > 0.0) || !std::isfinite(sd)) {
+      x.col(k).setZero();
+      constant.push_back(static_cast<std::size_t>(k));
+    } else {
+      x.col(k) = (x.col(k).array() - mean) / sd;
+    }
+  }
+  return constant;
+}
+
 void run_cluster(const ClusterOptions& o) {
   const auto p = cluster_parameters(o);
   const auto precision = parse_precision(o.precision, "cairn cluster");
-  const auto table = cairn::cli::load_table(o.input);
+  cairn::io::CsvOptions csv;
+  csv.skipped_columns = o.exclude;  // excluded columns may hold text: they are not read
+  std::vector<std::string> exclude = o.exclude;
+  if (!o.truth.empty()) {
+    csv.text_columns = {o.truth};  // labels may be words
+    exclude.push_back(o.truth);
+  }
+  auto named = cairn::cli::named_columns(o.exclude, "--exclude");
+  named.push_back({o.truth, "--truth"});
+  const auto table = cairn::cli::load_table(o.input, csv, named);
   cairn::cli::check_output_path(o.output, "--output");
   cairn::cli::check_output_path(o.plot, "--plot");
-  const Matrix x = feature_matrix(table, o.exclude);
+  std::vector<std::size_t> truth;
+  if (!o.truth.empty()) truth = cairn::cli::label_codes(table, cairn::cli::column_index(table, o.truth, "--truth"));
+  Matrix x = feature_matrix(table, exclude);
+  std::vector<std::size_t> constant;
+  if (o.standardize) constant = standardize_columns(x);
   const auto start = std::chrono::steady_clock::now();
   const auto tree = build_tree(x, p.density, precision, o.threads, "cairn cluster");
   const double tree_seconds = seconds_since(start);
@@ -199,11 +243,9 @@ void run_cluster(const ClusterOptions& o) {
   });
   if (!o.plot.empty()) {
     std::vector<std::string> names;
+    const auto excluded = cairn::cli::column_indices(table, exclude, "--exclude");
     for (std::size_t c = 0; c < table.cols; ++c) {
-      if (std::find_if(o.exclude.begin(), o.exclude.end(),
-                       [&](const std::string& e) { return table.column(e) == c; }) == o.exclude.end()) {
-        names.push_back(table.names[c]);
-      }
+      if (std::find(excluded.begin(), excluded.end(), c) == excluded.end()) names.push_back(table.names[c]);
     }
     plot_clustering(
         o.plot, x, tree, clustering,
@@ -216,23 +258,30 @@ void run_cluster(const ClusterOptions& o) {
     sizes.push_back(c.size);
     roots.push_back(c.root);
   }
-  const nlohmann::json summary{
-      {"input", o.input},
-      {"points", x.rows()},
-      {"dimension", x.cols()},
-      {"clusters", clustering.cluster_count},
-      {"sizes", sizes},
-      {"roots", roots},
-      {"passes_run", clustering.passes_run},
-      {"precision", to_string(precision)},
-      {"parameters", cairn::cli::density_mst_parameters_to_json(p)},
-      {"seconds", {{"tree", tree_seconds}, {"prune", prune_seconds}, {"total", tree_seconds + prune_seconds}}}};
-  // With the labels on stdout, the summary goes to stderr so that the CSV stays clean.
-  if (o.output.empty()) {
-    std::cerr << summary.dump(2) << '\n';
-  } else {
-    cairn::cli::print_json(summary);
+  nlohmann::json summary{{"input", o.input},
+                         {"points", x.rows()},
+                         {"dimension", x.cols()},
+                         {"clusters", clustering.cluster_count},
+                         {"sizes", sizes},
+                         {"roots", roots},
+                         {"passes_run", clustering.passes_run},
+                         {"precision", to_string(precision)},
+                         {"parameters", cairn::cli::density_mst_parameters_to_json(p)},
+                         {"standardized", o.standardize},
+                         {"preset", o.preset},
+                         {"seconds",
+                          {{"tree", cairn::cli::seconds_json(tree_seconds)},
+                           {"prune", cairn::cli::seconds_json(prune_seconds)},
+                           {"total", cairn::cli::seconds_json(tree_seconds + prune_seconds)}}}};
+  if (o.standardize && !constant.empty()) summary["constant_columns"] = constant;
+  if (!o.truth.empty()) {
+    summary["truth"] = {
+        {"column", o.truth},
+        {"classes", *std::max_element(truth.begin(), truth.end()) + 1},
+        {"adjusted_rand_index", cairn::cli::json_number(cairn::adjusted_rand_index(truth, clustering.labels))}};
   }
+  // With the labels on stdout, the summary goes to stderr so that the CSV stays clean.
+  cairn::cli::print_summary(summary, cairn::cli::is_stdout(o.output));
 }
 
 const cairn::cli::RegisterCommand registration{
@@ -242,18 +291,17 @@ const cairn::cli::RegisterCommand registration{
         auto* cmd = app.add_subcommand("tree",
                                        "Density tree (Mundhenk et al. 2004): each point's density, parent (nearest "
                                        "denser point), edge length and subtree size");
-        cmd->add_option("--input", o->input, "CSV of points, one row per point (header optional)")->required();
-        cmd->add_option("--exclude", o->exclude, "Columns to leave out (names or 0-based numbers), e.g. a label column")
-            ->delimiter(',');
+        cairn::cli::add_input(cmd, o->input, "CSV of points, one row per point (header optional)");
+        cairn::cli::add_exclude(cmd, o->exclude);
         cmd->add_option("--density", o->density, "Density policy: inverse_sum (the paper's eq. 1.1) or sum_inverse")
             ->capture_default_str();
         cmd->add_option("--precision", o->precision,
                         "Precision of the tree's distances: double, or float (the table converted to float; faster)")
             ->capture_default_str();
-        cmd->add_option("--output", o->output,
-                        "CSV file index,density,parent,edge_length,subtree_size (default: stdout)");
-        cmd->add_option("--threads", o->threads, "Threads for the O(n^2) passes (0 = all; results do not depend on it)")
-            ->check(CLI::NonNegativeNumber);
+        cairn::cli::add_output(cmd, o->output,
+                               "CSV file index,density,parent,edge_length,subtree_size (default: standard output)");
+        cairn::cli::add_threads(cmd, o->threads,
+                                "Threads for the O(n^2) passes (0 = all; results do not depend on it)");
         cmd->callback([o] { run_tree(*o); });
       }
       {
@@ -261,8 +309,8 @@ const cairn::cli::RegisterCommand registration{
         auto* cmd = app.add_subcommand("cluster",
                                        "Density-MST clustering (Mundhenk et al. 2004): prune the density tree "
                                        "into clusters; writes index,label and a JSON summary");
-        cmd->add_option("--input", o->input, "CSV of points, one row per point (header optional)")->required();
-        cmd->add_option("--exclude", o->exclude, "Columns to leave out (names or 0-based numbers)")->delimiter(',');
+        cairn::cli::add_input(cmd, o->input, "CSV of points, one row per point (header optional)");
+        cairn::cli::add_exclude(cmd, o->exclude);
         cmd->add_option("--params", o->params,
                         "Parameters JSON (keys C1 K1 L1 C2 K2 L2 min_members passes density), "
                         "e.g. from cairn train --output; flags override it");
@@ -273,17 +321,26 @@ const cairn::cli::RegisterCommand registration{
         cmd->add_option("--K2", o->K2, "Pass 2+ soft size (default 0.5)");
         cmd->add_option("--L2", o->L2, "Pass 2+ hard length (default inf)");
         cmd->add_option("--min-members", o->min_members, "Minimum members of a soft cut's new cluster (default 10)");
-        o->passes_option = cmd->add_option("--passes", o->passes, "Pruning passes, >= 1 (default 2)");
+        o->passes_option = cmd->add_option("--passes", o->passes, "Pruning passes, 1 ... 1000 (default 2)")
+                               ->check(cairn::cli::count_in("--passes", 1, cairn::cli::max_passes));
         cmd->add_option("--density", o->density, "Density policy: inverse_sum (default) or sum_inverse");
         cmd->add_option("--precision", o->precision,
                         "Precision of the tree's distances: double, or float (the table converted to float; faster)")
             ->capture_default_str();
-        cmd->add_option("--output", o->output,
-                        "CSV file index,label (default: stdout, the JSON summary then on stderr)");
+        cairn::cli::add_output(cmd, o->output,
+                               "CSV file index,label (default: standard output, the JSON summary then on stderr)");
         cmd->add_option("--plot", o->plot,
                         "SVG file: the first two coordinates coloured by label, with the tree's edges");
-        cmd->add_option("--threads", o->threads, "Threads for the tree (0 = all; results do not depend on it)")
-            ->check(CLI::NonNegativeNumber);
+        cairn::cli::add_threads(cmd, o->threads, "Threads for the tree (0 = all; results do not depend on it)");
+        cmd->add_flag("--standardize", o->standardize,
+                      "Z-score every used column (subtract its mean, divide by its standard deviation) first");
+        cmd->add_option("--truth", o->truth,
+                        "Label column (numbers or text) to score the clusters against: the summary gets its adjusted "
+                        "Rand index; the column is not a feature");
+        cmd->add_option("--preset", o->preset,
+                        "default (the library's defaults) or paper (the values of Mundhenk et al. 2004); flags and "
+                        "--params override it")
+            ->capture_default_str();
         cmd->callback([o] { run_cluster(*o); });
       }
     }};

@@ -29,8 +29,7 @@ struct DbscanCliOptions {
 };
 
 Matrix points_of(const cairn::io::CsvTable& table, const std::vector<std::string>& exclude) {
-  std::vector<std::size_t> excluded;
-  for (const auto& name : exclude) excluded.push_back(table.column(name));
+  const auto excluded = cairn::cli::column_indices(table, exclude, "--exclude");
   return excluded.empty() ? table.matrix() : table.columns_except(excluded);
 }
 
@@ -82,14 +81,22 @@ nlohmann::json summary_json(const DbscanCliOptions& o, const Matrix& x, const ca
     if (!cairn::is_noise(label)) ++count[label];
   }
   for (const auto c : count) sizes.push_back(c);
-  return {{"input", o.input},  {"points", x.rows()},           {"dimension", x.cols()},
-          {"eps", o.epsilon},  {"min_points", o.min_points},   {"clusters", r.clusters},
-          {"noise", r.noise},  {"core_points", r.core_points}, {"sizes", sizes},
-          {"seconds", seconds}};
+  return {{"input", o.input},
+          {"points", x.rows()},
+          {"dimension", x.cols()},
+          {"eps", o.epsilon},
+          {"min_points", o.min_points},
+          {"clusters", r.clusters},
+          {"noise", r.noise},
+          {"core_points", r.core_points},
+          {"sizes", sizes},
+          {"seconds", cairn::cli::seconds_json(seconds)}};
 }
 
 void run_dbscan(const DbscanCliOptions& o) {
-  const auto table = cairn::cli::load_table(o.input);
+  cairn::io::CsvOptions csv;
+  csv.skipped_columns = o.exclude;  // excluded columns may hold text: they are not read
+  const auto table = cairn::cli::load_table(o.input, csv, cairn::cli::named_columns(o.exclude, "--exclude"));
   cairn::cli::check_output_path(o.output, "--output");
   cairn::cli::check_output_path(o.plot, "--plot");
   const Matrix x = points_of(table, o.exclude);
@@ -107,7 +114,8 @@ void run_dbscan(const DbscanCliOptions& o) {
                     std::to_string(r.clusters) + " clusters, " + std::to_string(r.noise) + " noise",
                 table.names.empty() ? "" : table.names[0], table.names.size() > 1 ? table.names[1] : "");
   }
-  cairn::cli::print_json(summary_json(o, x, r, seconds));
+  // With the labels on stdout (--output -), the summary goes to stderr so that the CSV stays clean.
+  cairn::cli::print_summary(summary_json(o, x, r, seconds), o.output == "-");
 }
 
 const cairn::cli::RegisterCommand registration{
@@ -116,8 +124,8 @@ const cairn::cli::RegisterCommand registration{
       auto* cmd = app.add_subcommand("dbscan",
                                      "DBSCAN (Ester et al. 1996): clusters of core points, border points and noise "
                                      "(labels as scikit-learn's); prints a JSON summary");
-      cmd->add_option("--input", o->input, "CSV of points, one row per point (header optional)")->required();
-      cmd->add_option("--exclude", o->exclude, "Columns to leave out (names or 0-based numbers)")->delimiter(',');
+      cairn::cli::add_input(cmd, o->input, "CSV of points, one row per point (header optional)");
+      cairn::cli::add_exclude(cmd, o->exclude);
       cmd->add_option("--eps", o->epsilon, "Neighbourhood radius: Euclidean distance <= eps (>= 0)")
           ->required()
           ->capture_default_str();
@@ -125,10 +133,9 @@ const cairn::cli::RegisterCommand registration{
                       "Core point: at least this many points within eps, itself included (>= 1)")
           ->required()
           ->capture_default_str();
-      cmd->add_option("--output", o->output, "CSV file index,label (noise = -1)");
+      cairn::cli::add_output(cmd, o->output, "CSV file index,label (noise = -1)");
       cmd->add_option("--plot", o->plot, "SVG file: the first two coordinates coloured by cluster, noise in grey");
-      cmd->add_option("--threads", o->threads, "Threads (0 = all; results do not depend on it)")
-          ->check(CLI::NonNegativeNumber);
+      cairn::cli::add_threads(cmd, o->threads);
       cmd->callback([o] { run_dbscan(*o); });
     }};
 

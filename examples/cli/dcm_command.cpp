@@ -106,8 +106,8 @@ const cairn::cli::RegisterCommand registration{
       auto o = std::make_shared<DcmFitCliOptions>();
       auto* fit =
           dcm->add_subcommand("fit", "Maximum-likelihood alpha of histograms; JSON with the convergence report");
-      fit->add_option("--input", o->input,
-                      "CSV file (\"-\" = stdin): one histogram per row, a column per word (header optional)");
+      cairn::cli::add_input(fit, o->input, "CSV file: one histogram per row, a column per word (header optional)",
+                            false);
       fit->add_flag("--sparse", o->sparse, "The file holds triples row,word,count (0-based row and word)");
       fit->add_option("--method", o->method,
                       "newton (default), fixed-point, or edcm (Elkan 2006: prints beta and s instead of alpha)");

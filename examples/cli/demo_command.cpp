@@ -6,6 +6,9 @@
 #include <iostream>
 #include <memory>
 #include <string>
+#include <system_error>
+
+#include <cairn/core/error.hpp>
 
 #include "registry.hpp"
 
@@ -19,7 +22,16 @@ struct DemoOptions {
 void run_demo(const DemoOptions& options) {
   auto& demos = cairn::cli::demo_registry();
   std::stable_sort(demos.begin(), demos.end(), [](const auto& a, const auto& b) { return a.order < b.order; });
-  std::filesystem::create_directories(options.output_dir);
+  std::error_code ec;
+  if (std::filesystem::exists(options.output_dir, ec) && !std::filesystem::is_directory(options.output_dir, ec)) {
+    cairn::throw_invalid_input("cairn demo", "--output-dir", "\"" + options.output_dir + "\"",
+                               "is a file, not a folder");
+  }
+  std::filesystem::create_directories(options.output_dir, ec);
+  if (ec) {
+    cairn::throw_invalid_input("cairn demo", "--output-dir", "\"" + options.output_dir + "\"",
+                               "cannot be created (" + ec.message() + ")");
+  }
   cairn::cli::DemoContext context{std::cout, options.data_dir, options.output_dir};
   std::cout << "cairn demo: " << demos.size() << " component" << (demos.size() == 1 ? "" : "s") << ", data from "
             << options.data_dir << ", files written to " << options.output_dir << "\n";

@@ -5,7 +5,10 @@
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <system_error>
 #include <initializer_list>
 #include <sstream>
 #include <string>
@@ -86,13 +89,30 @@ inline DensityMstParameters density_mst_parameters_from_json(const nlohmann::jso
 
 /// Reads a parameters file written by density_mst_parameters_to_json (cairn train --output).
 inline DensityMstParameters read_density_mst_parameters(const std::string& path, DensityMstParameters base = {}) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    throw_invalid_input("cairn", "--params", "\"" + path + "\"", "is a directory, not a parameters file");
+  }
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw_invalid_input("cairn", "params file", "\"" + path + "\"", "cannot be opened");
+  if (!in) {
+    throw_invalid_input("cairn", "--params", "\"" + path + "\"",
+                        std::filesystem::exists(path, ec) ? "cannot be opened" : "no such file");
+  }
+  const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  if (in.bad()) throw_invalid_input("cairn", "--params", "\"" + path + "\"", "cannot be read");
   nlohmann::json json;
   try {
-    in >> json;
-  } catch (const nlohmann::json::parse_error& e) {
-    throw_invalid_input(path, "JSON", std::string(e.what()), "is not valid JSON");
+    json = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::out_of_range& e) {
+    // A number such as 1e400 that no double holds.
+    std::string what = e.what();
+    if (const auto at = what.find("] "); at != std::string::npos) what = what.substr(at + 2);
+    throw_invalid_input("cairn", "--params", "\"" + path + "\"",
+                        "holds a number out of the range of double (" + what + ")");
+  } catch (const nlohmann::json::exception& e) {
+    std::string what = e.what();
+    if (const auto at = what.find("] "); at != std::string::npos) what = what.substr(at + 2);
+    throw_invalid_input("cairn", "--params", "\"" + path + "\"", "is not valid JSON (" + what + ")");
   }
   return density_mst_parameters_from_json(json, path, base);
 }

@@ -26,8 +26,7 @@ using cairn::cli::json_number;
 
 /// The point matrix of a table: every column except those named in `exclude` (names or 0-based numbers).
 Matrix points_of(const cairn::io::CsvTable& table, const std::vector<std::string>& exclude) {
-  std::vector<std::size_t> excluded;
-  for (const auto& name : exclude) excluded.push_back(table.column(name));
+  const auto excluded = cairn::cli::column_indices(table, exclude, "--exclude");
   if (excluded.empty()) return table.matrix();
   return table.columns_except(excluded);
 }
@@ -76,8 +75,7 @@ void plot_kmeans(const std::string& path, const Matrix& x, const cairn::KMeansRe
 
 /// Column names left after --exclude, for the plot's axes.
 std::vector<std::string> kept_names(const cairn::io::CsvTable& table, const std::vector<std::string>& exclude) {
-  std::vector<std::size_t> excluded;
-  for (const auto& name : exclude) excluded.push_back(table.column(name));
+  const auto excluded = cairn::cli::column_indices(table, exclude, "--exclude");
   std::vector<std::string> names;
   for (std::size_t c = 0; c < table.cols; ++c) {
     if (std::find(excluded.begin(), excluded.end(), c) == excluded.end()) names.push_back(table.names[c]);
@@ -97,8 +95,15 @@ struct KMeansCliOptions {
   CLI::Option* k_option = nullptr;
 };
 
+/// The points file with the --exclude columns skipped unread (they may hold text).
+cairn::io::CsvTable load_points(const std::string& input, const std::vector<std::string>& exclude) {
+  cairn::io::CsvOptions csv;
+  csv.skipped_columns = exclude;
+  return cairn::cli::load_table(input, csv, cairn::cli::named_columns(exclude, "--exclude"));
+}
+
 void run_kmeans(const KMeansCliOptions& o) {
-  const auto table = cairn::cli::load_table(o.input);
+  const auto table = load_points(o.input, o.exclude);
   cairn::cli::check_output_path(o.output, "--output");
   cairn::cli::check_output_path(o.plot, "--plot");
   const Matrix x = points_of(table, o.exclude);
@@ -125,7 +130,7 @@ void run_kmeans(const KMeansCliOptions& o) {
     r = cairn::kmeans(x, centres, options);
   }
   {
-    auto file = cairn::cli::open_output(o.output.empty() ? std::string("-") : o.output);
+    auto file = cairn::cli::open_output(cairn::cli::is_stdout(o.output) ? std::string("-") : o.output, "--output");
     cairn::io::CsvWriter writer(file);
     writer.header({"index", "label"});
     for (std::size_t i = 0; i < r.labels.size(); ++i) writer.row(i, r.labels[i]);
@@ -154,11 +159,7 @@ void run_kmeans(const KMeansCliOptions& o) {
                                {"sizes", sizes},
                                {"centres", centres_json(r.centres)}};
   // With the labels on stdout, the summary goes to stderr so that the CSV stays clean.
-  if (o.output.empty()) {
-    std::cerr << summary.dump(2) << '\n';
-  } else {
-    cairn::cli::print_json(summary);
-  }
+  cairn::cli::print_summary(summary, cairn::cli::is_stdout(o.output));
 }
 
 struct ChooseKCliOptions {
@@ -184,7 +185,7 @@ nlohmann::json choose_k_json(const cairn::ChooseKResult& r) {
 }
 
 void run_choose_k(const ChooseKCliOptions& o) {
-  const auto table = cairn::cli::load_table(o.input);
+  const auto table = load_points(o.input, o.exclude);
   const Matrix x = points_of(table, o.exclude);
   const auto r = cairn::choose_k(x, {.k_min = o.k_min,
                                      .k_max = o.k_max,
@@ -205,8 +206,8 @@ const cairn::cli::RegisterCommand registration{
             "kmeans",
             "k-means clustering (k-means++ or given centres; Lloyd or Hamerly): writes index,label and a "
             "JSON summary with inertia, iterations, converged, centres");
-        cmd->add_option("--input", o->input, "CSV of points, one row per point (header optional)")->required();
-        cmd->add_option("--exclude", o->exclude, "Columns to leave out (names or 0-based numbers)")->delimiter(',');
+        cairn::cli::add_input(cmd, o->input, "CSV of points, one row per point (header optional)");
+        cairn::cli::add_exclude(cmd, o->exclude);
         o->k_option =
             cmd->add_option("--k", o->k, "Number of clusters (required with k-means++; with CENTRES.csv, its rows)");
         cmd->add_option("--init", o->init, "k-means++, or a CSV of initial centres (one row per centre)")
@@ -219,12 +220,11 @@ const cairn::cli::RegisterCommand registration{
             ->capture_default_str();
         cmd->add_option("--algorithm", o->algorithm, "lloyd or hamerly (the same labels; hamerly skips distances)")
             ->capture_default_str();
-        cmd->add_option("--seed", o->seed, "Seed of the k-means++ draws")->capture_default_str();
-        cmd->add_option("--output", o->output,
-                        "CSV file index,label (default: stdout, the JSON summary then on stderr)");
+        cairn::cli::add_seed(cmd, o->seed, "Seed of the k-means++ draws");
+        cairn::cli::add_output(cmd, o->output,
+                               "CSV file index,label (default: standard output, the JSON summary then on stderr)");
         cmd->add_option("--plot", o->plot, "SVG file: the first two coordinates coloured by cluster, with the centres");
-        cmd->add_option("--threads", o->threads, "Threads (0 = all; results do not depend on it)")
-            ->check(CLI::NonNegativeNumber);
+        cairn::cli::add_threads(cmd, o->threads);
         cmd->callback([o] { run_kmeans(*o); });
       }
       {
@@ -232,15 +232,14 @@ const cairn::cli::RegisterCommand registration{
         auto* cmd = app.add_subcommand("choose-k",
                                        "k-means for K = k-min ... k-max, scored by the Calinski-Harabasz, silhouette "
                                        "and Davies-Bouldin indices; the chosen K has the highest Calinski-Harabasz");
-        cmd->add_option("--input", o->input, "CSV of points, one row per point (header optional)")->required();
-        cmd->add_option("--exclude", o->exclude, "Columns to leave out (names or 0-based numbers)")->delimiter(',');
+        cairn::cli::add_input(cmd, o->input, "CSV of points, one row per point (header optional)");
+        cairn::cli::add_exclude(cmd, o->exclude);
         cmd->add_option("--k-min", o->k_min, "Smallest K (>= 2)")->capture_default_str();
         cmd->add_option("--k-max", o->k_max, "Largest K (<= points - 1)")->capture_default_str();
         cmd->add_option("--restarts", o->restarts, "k-means++ runs per K")->capture_default_str();
-        cmd->add_option("--seed", o->seed, "Seed of the k-means++ draws (the same for every K)")->capture_default_str();
+        cairn::cli::add_seed(cmd, o->seed, "Seed of the k-means++ draws (the same for every K)");
         cmd->add_flag("--no-silhouette", o->no_silhouette, "Skip the O(n^2) silhouette");
-        cmd->add_option("--threads", o->threads, "Threads (0 = all; results do not depend on it)")
-            ->check(CLI::NonNegativeNumber);
+        cairn::cli::add_threads(cmd, o->threads);
         cmd->callback([o] { run_choose_k(*o); });
       }
     }};

@@ -95,11 +95,12 @@ void write_model(const std::string& path, const json& model) {
 void run_reduce(const ReduceCliOptions& o) {
   if (o.method != "pca" && o.method != "ica")
     cairn::throw_invalid_input(command, "--method", "\"" + o.method + "\"", "must be pca or ica");
-  const auto table = cairn::cli::load_table(o.input);
+  cairn::io::CsvOptions csv;
+  csv.skipped_columns = o.exclude;  // excluded columns may hold text: they are not read
+  const auto table = cairn::cli::load_table(o.input, csv, cairn::cli::named_columns(o.exclude, "--exclude"));
   cairn::cli::check_output_path(o.output, "--output");
   cairn::cli::check_output_path(o.model, "--model");
-  std::vector<std::size_t> excluded;
-  for (const auto& name : o.exclude) excluded.push_back(table.column(name));
+  const auto excluded = cairn::cli::column_indices(table, o.exclude, "--exclude");
   const Matrix x = excluded.empty() ? Matrix(table.matrix()) : table.columns_except(excluded);
   json summary{{"method", o.method}, {"samples", x.rows()}, {"dimension", x.cols()}};
   json model{{"method", o.method}};
@@ -154,15 +155,12 @@ void run_reduce(const ReduceCliOptions& o) {
                 << " without converging (last change " << ica.last_change << " >= --tolerance " << o.tolerance << ")\n";
     }
   }
-  summary["seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  summary["seconds"] =
+      cairn::cli::seconds_json(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   write_rows(o.output, y, o.method == "pca" ? "pc" : "ic");
   write_model(o.model, model);
   // With the rows on stdout, the summary goes to stderr so that the CSV stays clean.
-  if (o.output.empty() || o.output == "-") {
-    std::cerr << summary.dump(2) << '\n';
-  } else {
-    cairn::cli::print_json(summary);
-  }
+  cairn::cli::print_summary(summary, cairn::cli::is_stdout(o.output));
 }
 
 const cairn::cli::RegisterCommand registration{
@@ -171,24 +169,22 @@ const cairn::cli::RegisterCommand registration{
       auto* cmd = app.add_subcommand("reduce",
                                      "Feature reduction: PCA, or FastICA (Hyvarinen 1999) after PCA whitening, to C "
                                      "components; writes the transformed rows and a JSON summary");
-      cmd->add_option("--input", o->input, "CSV of points, one row per point (header optional; - = stdin)")->required();
-      cmd->add_option("--exclude", o->exclude, "Columns to leave out (names or 0-based numbers), e.g. a label column")
-          ->delimiter(',');
+      cairn::cli::add_input(cmd, o->input, "CSV of points, one row per point (header optional)");
+      cairn::cli::add_exclude(cmd, o->exclude);
       cmd->add_option("--method", o->method, "pca or ica")->capture_default_str();
       cmd->add_option("--components", o->components, "Number of components C (0 = min(n, d))")->capture_default_str();
       cmd->add_flag("--whiten", o->whiten, "PCA: scale every component to unit variance");
-      cmd->add_option("--seed", o->seed, "ICA: seed of the initial unmixing matrix")->capture_default_str();
+      cairn::cli::add_seed(cmd, o->seed, "ICA: seed of the initial unmixing matrix");
       cmd->add_option("--algorithm", o->algorithm, "ICA: symmetric (all at once) or deflation (one by one)")
           ->capture_default_str();
       cmd->add_option("--contrast", o->contrast, "ICA: logcosh, exp or cube")->capture_default_str();
       cmd->add_option("--alpha", o->alpha, "ICA: alpha of the logcosh contrast, in [1, 2]")->capture_default_str();
       cmd->add_option("--max-iterations", o->max_iterations, "ICA: iteration limit")->capture_default_str();
       cmd->add_option("--tolerance", o->tolerance, "ICA: convergence tolerance")->capture_default_str();
-      cmd->add_option("--threads", o->threads, "ICA: threads (0 = all; results do not depend on it)")
-          ->check(CLI::NonNegativeNumber);
-      cmd->add_option("--output", o->output,
-                      "CSV of the transformed rows pc1..pcC or ic1..icC (default: stdout, the JSON summary then "
-                      "on stderr)");
+      cairn::cli::add_threads(cmd, o->threads, "ICA: threads (0 = all; results do not depend on it)");
+      cairn::cli::add_output(cmd, o->output,
+                             "CSV of the transformed rows pc1..pcC or ic1..icC (default: standard output, the JSON "
+                             "summary then on stderr)");
       cmd->add_option("--model", o->model, "JSON file of the model: mean and matrices");
       cmd->callback([o] { run_reduce(*o); });
     }};

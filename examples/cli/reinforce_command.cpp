@@ -212,7 +212,7 @@ const cairn::cli::RegisterCommand registration{
       auto train = std::make_shared<TrainCliOptions>();
       auto* t = reinforce->add_subcommand(
           "train", "Learn a parameter index per row from FEATURES.csv and a table of rewards (REWARDS.csv)");
-      t->add_option("--input", train->input, "Features CSV: one row per sample (\"-\" = stdin)")->required();
+      cairn::cli::add_input(t, train->input, "Features CSV: one row per sample");
       t->add_option("--rewards", train->rewards,
                     "Rewards CSV: one row per sample, 2^b columns, the reward in [0, 1] of each parameter index")
           ->required();
@@ -222,10 +222,9 @@ const cairn::cli::RegisterCommand registration{
       t->add_option("--k-max", train->k_max, "Largest K tried (K by the Calinski-Harabasz index)")
           ->capture_default_str();
       t->add_option("--sweeps", train->sweeps, "Sweeps through the samples (default: local 150, global 600)");
-      t->add_option("--seed", train->seed, "Seed of k-means and the networks")->capture_default_str();
-      t->add_option("--threads", train->threads, "Threads (0 = all; results do not depend on it)")
-          ->capture_default_str();
-      t->add_option("--output", train->output, "CHOICES.csv: index,choice,reward of the greedy choice per row");
+      cairn::cli::add_seed(t, train->seed, "Seed of k-means and the networks");
+      cairn::cli::add_threads(t, train->threads);
+      cairn::cli::add_output(t, train->output, "CHOICES.csv: index,choice,reward of the greedy choice per row");
       t->add_option("--test", train->test, "Held-out features CSV to score");
       t->add_option("--test-rewards", train->test_rewards, "Rewards CSV of the held-out rows");
       t->callback([train] { run_train(*train); });
@@ -234,8 +233,8 @@ const cairn::cli::RegisterCommand registration{
       auto* d = reinforce->add_subcommand(
           "demo", "Peng & Bhanu's segmentation experiment at a small size: JSON summary and learning-curve SVG");
       d->add_option("--plot", demo->plot, "Learning-curve SVG (\"\" = none)")->capture_default_str();
-      d->add_option("--seed", demo->seed, "Seed of the scenes, k-means and networks")->capture_default_str();
-      d->add_option("--threads", demo->threads, "Threads (0 = all)")->capture_default_str();
+      cairn::cli::add_seed(d, demo->seed, "Seed of the scenes, k-means and networks");
+      cairn::cli::add_threads(d, demo->threads);
       d->callback([demo] { run_reinforce_demo(*demo); });
     }};
 

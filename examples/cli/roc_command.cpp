@@ -4,6 +4,7 @@
 // FP + δ·FN, per-zone refinement; and the ROC step of `cairn demo` on the bundled synthetic discrepancy data.
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <iostream>
@@ -26,9 +27,8 @@ using nlohmann::json;
 
 struct RocCliOptions {
   std::string input, score, label, weight, zone, output, plot;
-  double positive = 1.0;
-  bool positive_given = false;
-  bool lower_is_positive = false;
+  std::optional<std::string> positive;
+  std::string direction = "auto";
   double delta = 0.5;
   double max_fpr = 1.0;
   bool max_fpr_given = false;
@@ -39,35 +39,43 @@ struct RocCliOptions {
 
 struct CompareCliOptions {
   std::string input, score, score2, label, plot;
-  double positive = 1.0;
-  bool positive_given = false;
-  bool lower_is_positive = false;
+  std::optional<std::string> positive;
+  std::string direction = "auto";
 };
 
-cairn::ScoreDirection direction_of(bool lower_is_positive) {
-  return lower_is_positive ? cairn::ScoreDirection::lower_is_positive : cairn::ScoreDirection::higher_is_positive;
+void require_option(const std::string& value, const char* option) {
+  if (value.empty()) cairn::throw_invalid_input(cairn::cli::command(), option, "is required");
 }
 
-void require_option(const std::string& value, const char* command, const char* option) {
-  if (value.empty()) cairn::throw_invalid_input(command, option, "is required");
+double median_of(std::vector<double> v) {
+  const std::size_t n = v.size();
+  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(n / 2), v.end());
+  const double upper = v[n / 2];
+  if (n % 2 == 1) return upper;
+  return 0.5 * (upper + *std::max_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(n / 2)));
 }
 
-/// Calls run(labels) with the label column as the library should see it: numeric 0/1 (or −1/+1) by default,
-/// or "equal to --positive" when that option was given.
-template <class Run>
-void with_labels(const std::vector<double>& labels, bool positive_given, double positive, Run&& run) {
-  for (std::size_t i = 0; !positive_given && i < labels.size(); ++i) {
-    const double v = labels[i];
-    if (v != 0.0 && v != 1.0 && v != -1.0) {
-      cairn::throw_invalid_input("cairn roc", "--label row " + std::to_string(i + 1), v,
-                                 "labels must be 0/1 (or -1/+1); name the positive value with --positive VALUE");
-    }
+/// --direction higher|lower, or auto as pROC decides it: lower scores are positive only when the median score
+/// of the negatives is above that of the positives; auto says on stderr which it chose (unless --quiet).
+cairn::ScoreDirection choose_direction(const std::string& text, const std::vector<double>& scores,
+                                       const std::vector<double>& labels, const std::string& score_name) {
+  if (text == "higher") return cairn::ScoreDirection::higher_is_positive;
+  if (text == "lower") return cairn::ScoreDirection::lower_is_positive;
+  if (text != "auto") {
+    cairn::throw_invalid_input(cairn::cli::command(), "--direction", "\"" + cairn::cli::escape_for_message(text) + "\"",
+                               "must be auto, higher or lower");
   }
-  if (positive_given) {
-    run(cairn::binary_labels(labels, positive));
-  } else {
-    run(labels);
+  std::vector<double> positive, negative;
+  for (std::size_t i = 0; i < scores.size() && i < labels.size(); ++i) {
+    (labels[i] == 1.0 ? positive : negative).push_back(scores[i]);
   }
+  if (positive.empty() || negative.empty()) return cairn::ScoreDirection::higher_is_positive;
+  const double mp = median_of(positive), mn = median_of(negative);
+  const bool lower = mn > mp;
+  cairn::cli::note_when_done("--direction auto: " + std::string(lower ? "lower" : "higher") + " " + score_name +
+                             " means positive (median " + cairn::detail::format_value(mp) + " over the positives, " +
+                             cairn::detail::format_value(mn) + " over the negatives); give --direction to choose");
+  return lower ? cairn::ScoreDirection::lower_is_positive : cairn::ScoreDirection::higher_is_positive;
 }
 
 std::vector<long long> zone_ids(const std::vector<double>& column, const std::string& name) {
@@ -76,7 +84,7 @@ std::vector<long long> zone_ids(const std::vector<double>& column, const std::st
     const double z = column[i];
     if (!(std::isfinite(z) && z == std::trunc(z) && std::fabs(z) < 9.0e15)) {
       cairn::throw_invalid_input("cairn roc", "--zone column \"" + name + "\" row " + std::to_string(i + 1), z,
-                                 "zone ids must be integers");
+                                 "zone ids must be whole numbers");
     }
     ids[i] = static_cast<long long>(z);
   }
@@ -195,21 +203,38 @@ json ci_json(double lower, double upper, double level) {
   return {{"lower", json_number(lower)}, {"upper", json_number(upper)}, {"level", level}};
 }
 
+/// Reads the columns a ROC command uses, and only those (the label as text: it may hold words).
+cairn::io::CsvTable load_roc_table(const std::string& input, const std::vector<cairn::cli::NamedColumn>& used,
+                                   const std::string& label) {
+  cairn::io::CsvOptions options;
+  for (const auto& u : used) {
+    if (!u.name.empty()) options.used_columns.push_back(u.name);
+  }
+  options.used_columns.push_back(label);
+  options.text_columns = {label};
+  auto named = used;
+  named.push_back({label, "--label"});
+  return cairn::cli::load_table(input, options, named);
+}
+
 void run_roc(const RocCliOptions& o) {
-  constexpr const char* command = "cairn roc";
-  require_option(o.input, command, "--input");
-  require_option(o.score, command, "--score");
-  require_option(o.label, command, "--label");
-  const auto table = cairn::cli::load_table(o.input);
+  require_option(o.input, "--input");
+  require_option(o.score, "--score");
+  require_option(o.label, "--label");
+  const auto table =
+      load_roc_table(o.input, {{o.score, "--score"}, {o.weight, "--weight"}, {o.zone, "--zone"}}, o.label);
   cairn::cli::check_output_path(o.output, "--output");
   cairn::cli::check_output_path(o.plot, "--plot");
-  const auto scores = cairn::cli::column_by_name(table, o.score);
-  const auto labels = cairn::cli::column_by_name(table, o.label);
+  const auto scores = cairn::cli::column_by_name(table, o.score, "--score");
+  const auto l =
+      cairn::cli::binary_labels_of(table, cairn::cli::column_index(table, o.label, "--label"), "--label", o.positive);
   const std::optional<std::vector<double>> weights =
-      o.weight.empty() ? std::nullopt : std::optional(cairn::cli::column_by_name(table, o.weight));
-  const auto direction = direction_of(o.lower_is_positive);
-
-  with_labels(labels, o.positive_given, o.positive, [&](const auto& l) {
+      o.weight.empty() ? std::nullopt : std::optional(cairn::cli::column_by_name(table, o.weight, "--weight"));
+  if (!o.zone.empty()) (void)cairn::cli::column_index(table, o.zone, "--zone");
+  if (o.zone.empty() && !o.reject.empty())
+    cairn::throw_invalid_input(cairn::cli::command(), "--reject", "needs --zone");
+  const auto direction = choose_direction(o.direction, scores, l, "--score " + o.score);
+  {
     const cairn::RocCurve curve = weights ? cairn::roc_curve(scores, l, *weights, {.direction = direction})
                                           : cairn::roc_curve(scores, l, {.direction = direction});
     const double auc = weights ? cairn::auc(scores, l, *weights, {.direction = direction})
@@ -218,7 +243,7 @@ void run_roc(const RocCliOptions& o) {
         weights ? cairn::best_threshold(scores, l, *weights, {.delta = o.delta, .direction = direction})
                 : cairn::best_threshold(scores, l, {.delta = o.delta, .direction = direction});
     std::size_t positives = 0;
-    for (const double label : labels) positives += label == (o.positive_given ? o.positive : 1.0) ? 1 : 0;
+    for (const double label : l) positives += label == 1.0 ? 1 : 0;
     const std::size_t negatives = scores.size() - positives;
 
     json out;
@@ -257,9 +282,13 @@ void run_roc(const RocCliOptions& o) {
     }
     out["average_precision"] = weights ? cairn::average_precision(scores, l, *weights, {.direction = direction})
                                        : cairn::average_precision(scores, l, {.direction = direction});
-    out["best_threshold"] = {{"threshold", json_number(best.threshold)}, {"delta", o.delta},
-                             {"fp", best.confusion.false_positives},     {"fn", best.confusion.false_negatives},
-                             {"recall", json_number(best.recall)},       {"fall_out", json_number(best.fall_out)}};
+    out["direction"] = direction == cairn::ScoreDirection::lower_is_positive ? "lower" : "higher";
+    out["best_threshold"] = {{"threshold", json_number(best.threshold)},
+                             {"delta", o.delta},
+                             {"fp", count_json(best.confusion.false_positives)},
+                             {"fn", count_json(best.confusion.false_negatives)},
+                             {"recall", json_number(best.recall)},
+                             {"fall_out", json_number(best.fall_out)}};
     if (o.bootstrap > 0) {
       const cairn::BootstrapOptions b{.level = 0.95, .replicates = o.bootstrap, .seed = o.seed, .direction = direction};
       const auto ci = weights ? cairn::bootstrap_auc_ci(scores, l, *weights, b) : cairn::bootstrap_auc_ci(scores, l, b);
@@ -269,9 +298,23 @@ void run_roc(const RocCliOptions& o) {
       out["auc_ci_bootstrap"]["standard_error"] = ci.standard_error;
     }
     if (!o.zone.empty()) {
-      const auto ids = zone_ids(cairn::cli::column_by_name(table, o.zone), o.zone);
+      const auto ids = zone_ids(cairn::cli::column_by_name(table, o.zone, "--zone"), o.zone);
       cairn::ZoneOptions zone_options{.delta = o.delta, .direction = direction};
-      for (const auto& text : o.reject) zone_options.rules.push_back(parse_reject(text));
+      for (const auto& text : o.reject) {
+        zone_options.rules.push_back(parse_reject(text));
+        if (std::find(ids.begin(), ids.end(), zone_options.rules.back().zone) == ids.end()) {
+          std::vector<long long> zones(ids);
+          std::sort(zones.begin(), zones.end());
+          zones.erase(std::unique(zones.begin(), zones.end()), zones.end());
+          std::string listed;
+          for (std::size_t k = 0; k < zones.size() && k < 20; ++k) listed += (k ? ", " : "") + std::to_string(zones[k]);
+          if (zones.size() > 20) listed += ", ...";
+          cairn::throw_invalid_input(cairn::cli::command(), "--reject", "\"" + text + "\"",
+                                     "zone " + std::to_string(zone_options.rules.back().zone) +
+                                         " does not occur in the --zone column \"" + o.zone + "\" (zones: " + listed +
+                                         ")");
+        }
+      }
       const auto report = weights ? cairn::zone_report(scores, l, ids, *weights, zone_options)
                                   : cairn::zone_report(scores, l, ids, zone_options);
       json zones;
@@ -281,28 +324,28 @@ void run_roc(const RocCliOptions& o) {
       for (const auto& row : report.zones) zones["rows"].push_back(zone_row_json(row, false));
       zones["overall"] = zone_row_json(report.overall, true);
       out["zones"] = zones;
-    } else if (!o.reject.empty()) {
-      cairn::throw_invalid_input(command, "--reject", "needs --zone");
     }
     if (!o.output.empty()) write_curve_csv(o.output, curve);
     if (!o.plot.empty()) write_plot(o.plot, {{&curve, "AUC = " + fixed(auc, 4)}}, &best, o.delta);
-    cairn::cli::print_json(out);
-  });
+    // With the curve on stdout (--output -), the summary goes to stderr so that the CSV stays clean.
+    cairn::cli::print_summary(out, o.output == "-");
+  }
 }
 
 void run_compare(const CompareCliOptions& o) {
-  constexpr const char* command = "cairn roc compare";
-  require_option(o.input, command, "--input");
-  require_option(o.score, command, "--score");
-  require_option(o.score2, command, "--score2");
-  require_option(o.label, command, "--label");
-  const auto table = cairn::cli::load_table(o.input);
+  require_option(o.input, "--input");
+  require_option(o.score, "--score");
+  require_option(o.score2, "--score2");
+  require_option(o.label, "--label");
+  const auto table = load_roc_table(o.input, {{o.score, "--score"}, {o.score2, "--score2"}}, o.label);
   cairn::cli::check_output_path(o.plot, "--plot");
-  const auto scores1 = cairn::cli::column_by_name(table, o.score);
-  const auto scores2 = cairn::cli::column_by_name(table, o.score2);
-  const auto labels = cairn::cli::column_by_name(table, o.label);
-  const auto direction = direction_of(o.lower_is_positive);
-  with_labels(labels, o.positive_given, o.positive, [&](const auto& l) {
+  const auto scores1 = cairn::cli::column_by_name(table, o.score, "--score");
+  const auto scores2 = cairn::cli::column_by_name(table, o.score2, "--score2");
+  const auto l =
+      cairn::cli::binary_labels_of(table, cairn::cli::column_index(table, o.label, "--label"), "--label", o.positive);
+  // One direction for both scores (the paired test compares them under the same rule): auto from --score.
+  const auto direction = choose_direction(o.direction, scores1, l, "--score " + o.score);
+  {
     const auto test = cairn::delong_test(scores1, scores2, l, {.direction = direction});
     if (!o.plot.empty()) {
       const auto c1 = cairn::roc_curve(scores1, l, {.direction = direction});
@@ -312,19 +355,25 @@ void run_compare(const CompareCliOptions& o) {
           {{&c1, o.score + ": AUC = " + fixed(test.auc1, 4)}, {&c2, o.score2 + ": AUC = " + fixed(test.auc2, 4)}},
           nullptr, 0.0);
     }
-    cairn::cli::print_json({{"auc1", test.auc1}, {"auc2", test.auc2}, {"z", json_number(test.z)}, {"p", test.p_value}});
-  });
+    cairn::cli::print_json({{"auc1", test.auc1},
+                            {"auc2", test.auc2},
+                            {"z", json_number(test.z)},
+                            {"p_value", test.p_value},
+                            {"n", scores1.size()},
+                            {"direction", direction == cairn::ScoreDirection::lower_is_positive ? "lower" : "higher"}});
+  }
 }
 
-void add_label_options(CLI::App* cmd, double& positive, bool& positive_given, bool& lower_is_positive) {
-  cmd->add_option_function<double>(
-      "--positive",
-      [&positive, &positive_given](double value) {
-        positive = value;
-        positive_given = true;
-      },
-      "Label value of the positive class (default 1; then labels must be 0/1 or -1/+1)");
-  cmd->add_flag("--lower-is-positive", lower_is_positive, "Low scores mean positive (classify s < beta)");
+void add_label_options(CLI::App* cmd, std::optional<std::string>& positive, std::string& direction) {
+  cmd->add_option("--positive", positive,
+                  "Label of the positive class, a number or a word (\"malignant\"); default: labels must be 0/1 or "
+                  "-1/+1");
+  cmd->add_option("--direction", direction,
+                  "auto (as pROC: from the medians of the two classes, said on stderr), higher (high scores are "
+                  "positive) or lower")
+      ->capture_default_str();
+  cmd->add_flag_callback(
+      "--lower-is-positive", [&direction] { direction = "lower"; }, "Same as --direction lower (the older spelling)");
 }
 
 const cairn::cli::RegisterCommand registration{
@@ -335,13 +384,12 @@ const cairn::cli::RegisterCommand registration{
           "roc",
           "ROC curve, AUC with DeLong / Hanley-McNeil uncertainty, cost-optimal threshold min FP + delta FN and "
           "per-zone refinement (Bonin-Font, Ortiz & Oliver 2010, eqs. 17-18, Table 1)");
-      roc->add_option("--input", o->input, "CSV file (\"-\" = stdin), one row per sample");
-      roc->add_option("--score", o->score,
-                      "Score column (name or 0-based number); high = positive unless --lower-is-positive");
-      roc->add_option("--label", o->label, "Label column (numeric)");
+      cairn::cli::add_input(roc, o->input, "CSV file, one row per sample; only the named columns are read", false);
+      roc->add_option("--score", o->score, "Score column (name or 0-based number)");
+      roc->add_option("--label", o->label, "Label column: 0/1, -1/+1, or any values with --positive");
       roc->add_option("--weight", o->weight, "Sample weight column (finite, >= 0)");
       roc->add_option("--zone", o->zone, "Zone id column (integers): per-zone beta and the Table-1 columns");
-      add_label_options(roc, o->positive, o->positive_given, o->lower_is_positive);
+      add_label_options(roc, o->positive, o->direction);
       roc->add_option("--delta", o->delta,
                       "Cost of a false negative against a false positive: min FP + delta FN (0.5)");
       roc->add_option_function<double>(
@@ -351,21 +399,25 @@ const cairn::cli::RegisterCommand registration{
             p->max_fpr_given = true;
           },
           "Also report the partial AUC over fall-out [0, F], McClish-standardised (as scikit-learn's max_fpr)");
-      roc->add_option("--bootstrap", o->bootstrap, "Stratified bootstrap replicates for a percentile CI (0 = none)");
-      roc->add_option("--seed", o->seed, "Seed of the bootstrap (results are the same for any thread count)");
+      roc->add_option("--bootstrap", o->bootstrap,
+                      "Stratified bootstrap replicates for a percentile CI, 0 (none) ... 1000000")
+          ->check(cairn::cli::count_in("--bootstrap", 0, cairn::cli::max_bootstrap_replicates));
+      cairn::cli::add_seed(roc, o->seed, "Seed of the bootstrap (results are the same for any thread count)");
       roc->add_option("--reject", o->reject,
                       "With --zone: ZONE:LO:HI, scores in [LO, HI] of that zone stay unclassified (repeatable)")
           ->expected(1)
           ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
-      roc->add_option("--output", o->output, "Write the curve as CSV: threshold,fall_out,recall,precision");
+      cairn::cli::add_output(roc, o->output,
+                             "Write the curve as CSV threshold,fall_out,recall,precision (the JSON summary then on "
+                             "stderr when it is standard output)");
       roc->add_option("--plot", o->plot, "Write the curve as SVG");
 
       auto* compare = roc->add_subcommand("compare", "Paired DeLong test of two score columns on the same samples");
-      compare->add_option("--input", c->input, "CSV file (\"-\" = stdin)");
+      cairn::cli::add_input(compare, c->input, "CSV file; only the named columns are read", false);
       compare->add_option("--score", c->score, "First score column");
       compare->add_option("--score2", c->score2, "Second score column");
-      compare->add_option("--label", c->label, "Label column (numeric)");
-      add_label_options(compare, c->positive, c->positive_given, c->lower_is_positive);
+      compare->add_option("--label", c->label, "Label column: 0/1, -1/+1, or any values with --positive");
+      add_label_options(compare, c->positive, c->direction);
       compare->add_option("--plot", c->plot, "Write both curves as SVG");
       compare->callback([c] { run_compare(*c); });
       roc->require_subcommand(0, 1);

@@ -527,8 +527,8 @@ const cairn::cli::RegisterCommand registration{
       store->add_option("--rate", s->rate, "Averaging rate of float counters / learning rate of arithmetic (0.1)");
       store->add_flag("--sequence", s->sequence, "Store row t -> row t+1 (a route) instead of each row at itself");
       store->add_option("--folds", s->folds, "Folds k of a sequence memory (Kanerva's k-fold memory; 1)");
-      store->add_option("--seed", s->seed, "Seed of the hard-location addresses (0)");
-      store->add_option("--output", s->output, "MEM.sdm to write");
+      cairn::cli::add_seed(store, s->seed, "Seed of the hard-location addresses");
+      cairn::cli::add_output(store, s->output, "MEM.sdm to write");
       store->callback([s] { run_store(*s); });
 
       auto r = std::make_shared<RecallOptions>();
@@ -537,17 +537,17 @@ const cairn::cli::RegisterCommand registration{
       recall->add_option("--memory", r->memory, "MEM.sdm");
       recall->add_option("--input", r->input, "CUES.csv, in the stored rows' format");
       recall->add_option("--iterate", r->iterate, "Reads per cue, stopping early at a fixed point (1)");
-      recall->add_option("--output", r->output, "OUT.csv: the recalled rows");
+      cairn::cli::add_output(recall, r->output, "OUT.csv: the recalled rows");
       recall->callback([r] { run_recall(*r); });
 
       auto f = std::make_shared<FollowCliOptions>();
       auto* follow = sdm->add_subcommand("follow", "Follow a stored route from a cue view until its end or lost");
       follow->add_option("--memory", f->memory, "MEM.sdm stored with --sequence");
-      follow->add_option("--cue", f->cue, "ROW.csv: one row, the starting view");
+      follow->add_option("--input,--cue", f->cue, "ROW.csv: one row, the starting view (--cue is the older spelling)");
       follow->add_option("--max-steps", f->max_steps, "Most steps (1000)");
       follow->add_option("--lost-distance", f->lost_distance,
                          "Lost beyond this distance: Hamming bits, or L1 for arithmetic (0 = bits / 4; 255 n / 6)");
-      follow->add_option("--output", f->output, "Write the followed views as CSV");
+      cairn::cli::add_output(follow, f->output, "Write the followed views as CSV");
       follow->callback([f] { run_follow(*f); });
 
       auto info_path = std::make_shared<std::string>();

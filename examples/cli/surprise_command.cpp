@@ -205,15 +205,16 @@ const cairn::cli::RegisterCommand registration{
           app.add_subcommand("surprise",
                              "Landmarks in a series of bag-of-words histograms by Bayesian surprise: EDCM place "
                              "models, KL surprise against the expected surprise (Ranganathan & Dellaert)");
-      cmd->add_option("--input", o->input,
-                      "CSV of histograms in route order (\"-\" = stdin): one histogram per row, or with --sparse "
-                      "row,word,count triples");
+      cairn::cli::add_input(cmd, o->input,
+                            "CSV of histograms in route order: one histogram per row, or with --sparse row,word,count "
+                            "triples",
+                            false);
       cmd->add_flag("--sparse", o->sparse, "--input holds row,word,count triples");
       cmd->add_option("--vocabulary-size", o->vocabulary_size,
                       "W for --sparse input (default: 1 + the largest word index)");
       cmd->add_option("--window", o->window, "Width of the moving average of the surprise (5)");
       cmd->add_option("--samples", o->samples, "Measurements sampled for each expected surprise (100)");
-      cmd->add_option("--seed", o->seed, "Seed of the sampling (results are the same for any thread count)");
+      cairn::cli::add_seed(cmd, o->seed, "Seed of the sampling (results are the same for any thread count)");
       cmd->add_option("--direction", o->direction,
                       "prior-posterior (KL(q||p), Ranganathan & Dellaert) or posterior-prior (Itti & Baldi; needs "
                       "--pseudo-count > 0)");
@@ -222,20 +223,20 @@ const cairn::cli::RegisterCommand registration{
       cmd->add_option("--threshold-factor", o->threshold_factor,
                       "A landmark's smoothed surprise must exceed this times the expected surprise (1)");
       cmd->add_option("--units", o->units, "nats or bits");
-      cmd->add_option("--threads", o->threads, "Threads for the expected surprise (0 = all)");
-      cmd->add_option("--output", o->output, "Write index,surprise,expected,smoothed,landmark as CSV");
+      cairn::cli::add_threads(cmd, o->threads, "Threads for the expected surprise (0 = all)");
+      cairn::cli::add_output(cmd, o->output, "Write index,surprise,expected,smoothed,landmark as CSV");
       cmd->add_option("--plot", o->plot, "Write actual and expected surprise (log scale) with the landmarks as SVG");
 
       auto* route =
           cmd->add_subcommand("route", "Write a synthetic route of histograms (row,word,count) and its truth");
-      route->add_option("--output", r->output, "CSV of row,word,count triples")->required();
+      cairn::cli::add_output(route, r->output, "CSV of row,word,count triples")->required();
       route->add_option("--truth", r->truth, "CSV of step,segment,gateway,boundary");
       route->add_option("--vocabulary-size", r->vocabulary_size, "W (500)");
       route->add_option("--places", r->places, "Distinct places (5)");
       route->add_option("--visits", r->visits, "Places visited, consecutive ones different (10)");
       route->add_option("--tokens", r->tokens, "Mean histogram length (120)");
       route->add_option("--clutter", r->clutter, "Share of tokens drawn from every word (0.15)");
-      route->add_option("--seed", r->seed, "Seed");
+      cairn::cli::add_seed(route, r->seed, "Seed of the route");
       route->callback([r] {
         auto options = demo_route_options();
         options.vocabulary_size = r->vocabulary_size;

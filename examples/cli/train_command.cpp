@@ -42,7 +42,6 @@ struct TrainCommandOptions {
   int threads = 0;
   std::string output;
   std::string scene_output;
-  bool quiet = false;
 };
 
 /// A scene id: an integer value of the scene column (exact in a double).
@@ -65,15 +64,20 @@ struct SceneFile {
 };
 
 SceneFile read_scene_file(const std::string& path, const TrainCommandOptions& o) {
-  const auto table = cairn::cli::load_table(path);
-  const std::size_t scene_col = table.column(o.scene_column);
+  cairn::io::CsvOptions csv;
+  csv.skipped_columns = o.exclude;  // excluded columns may hold text: they are not read
+  auto named = cairn::cli::named_columns(o.exclude, "--exclude");
+  named.push_back({o.scene_column, "--scene-column"});
+  named.push_back({o.label_column, "--label-column"});
+  const auto table = cairn::cli::load_table(path, csv, named);
+  const std::size_t scene_col = cairn::cli::column_index(table, o.scene_column, "--scene-column");
   std::vector<std::size_t> excluded{scene_col};
   std::size_t label_col = table.cols;
   if (!o.label_column.empty()) {
-    label_col = table.column(o.label_column);
+    label_col = cairn::cli::column_index(table, o.label_column, "--label-column");
     excluded.push_back(label_col);
   }
-  for (const auto& name : o.exclude) excluded.push_back(table.column(name));
+  for (const auto& c : cairn::cli::column_indices(table, o.exclude, "--exclude")) excluded.push_back(c);
   const Matrix features = table.columns_except(excluded);
   std::map<long long, std::vector<std::size_t>> rows_of;
   for (std::size_t r = 0; r < table.rows; ++r) {
@@ -206,20 +210,17 @@ void run_train(const TrainCommandOptions& o) {
   options.max_evaluations = o.max_evaluations;
   options.passes = o.passes;
   options.threads = cairn::Threads{o.threads};
-  double reported = std::numeric_limits<double>::infinity();
-  if (!o.quiet) {
-    options.progress = [&reported](const cairn::DensityMstTrainingProgress& p) {
-      if (p.best_error < reported || p.iteration % 100 == 0) {
-        std::cerr << "cairn train: iteration " << p.iteration << ", evaluations " << p.evaluations << ", run "
-                  << p.restart << ", best error " << p.best_error << "\n";
-        reported = std::min(reported, p.best_error);
-      }
+  cairn::cli::Progress progress("evaluation", o.max_evaluations);
+  if (progress.active()) {
+    options.progress = [&progress](const cairn::DensityMstTrainingProgress& p) {
+      progress.update(p.evaluations, "best error " + cairn::detail::format_value(p.best_error));
     };
   }
   const auto train_start = std::chrono::steady_clock::now();
   const auto result = validation ? cairn::train_density_mst(training, *validation, options)
                                  : cairn::train_density_mst(training, options);
   const double train_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - train_start).count();
+  progress.finish();
   if (!o.output.empty()) cairn::cli::write_density_mst_parameters(o.output, result.parameters);
   if (!o.scene_output.empty()) {
     auto file = cairn::cli::open_output(o.scene_output, "--scene-output");
@@ -238,20 +239,22 @@ void run_train(const TrainCommandOptions& o) {
     file.commit();
   }
 
-  nlohmann::json summary{{"input", o.input},
-                         {"scenes", training_file.ids.size()},
-                         {"points", training_file.rows},
-                         {"dimension", training_file.dimension},
-                         {"objective", o.objective},
-                         {"seed", o.seed},
-                         {"training_error", result.training_error},
-                         {"training", score_json(result.training, training_file.ids.size())},
-                         {"parameters", cairn::cli::density_mst_parameters_to_json(result.parameters)},
-                         {"evaluations", result.evaluations},
-                         {"iterations", result.iterations},
-                         {"restarts", result.restarts},
-                         {"stop", std::string(cairn::to_string(result.stop))},
-                         {"seconds", {{"trees", tree_seconds}, {"training", train_seconds}}}};
+  nlohmann::json summary{
+      {"input", o.input},
+      {"scenes", training_file.ids.size()},
+      {"points", training_file.rows},
+      {"dimension", training_file.dimension},
+      {"objective", o.objective},
+      {"seed", o.seed},
+      {"training_error", result.training_error},
+      {"training", score_json(result.training, training_file.ids.size())},
+      {"parameters", cairn::cli::density_mst_parameters_to_json(result.parameters)},
+      {"evaluations", result.evaluations},
+      {"iterations", result.iterations},
+      {"restarts", result.restarts},
+      {"stop", std::string(cairn::to_string(result.stop))},
+      {"seconds",
+       {{"trees", cairn::cli::seconds_json(tree_seconds)}, {"training", cairn::cli::seconds_json(train_seconds)}}}};
   if (result.validation) summary["validation"] = score_json(*result.validation, validation_scenes);
   if (!o.output.empty()) summary["output"] = o.output;
   cairn::cli::print_json(summary);
@@ -263,8 +266,7 @@ const cairn::cli::RegisterCommand registration{
       auto* cmd = app.add_subcommand("train",
                                      "Train the density-MST parameters from object counts (Mundhenk et al. "
                                      "2004 §2.3); progress on stderr, a JSON summary on stdout");
-      cmd->add_option("--input", o->input, "CSV of training points, one row per feature, with a scene column")
-          ->required();
+      cairn::cli::add_input(cmd, o->input, "CSV of training points, one row per feature, with a scene column");
       cmd->add_option("--scene-column", o->scene_column, "Column holding each row's scene id (name or 0-based number)")
           ->required();
       cmd->add_option("--counts", o->counts, "CSV scene,count: the number of objects in each training scene")
@@ -273,25 +275,23 @@ const cairn::cli::RegisterCommand registration{
       cmd->add_option("--validation-counts", o->validation_counts, "CSV scene,count for the validation scenes");
       cmd->add_option("--label-column", o->label_column,
                       "Column of object labels (left out of the features): ARI reported, and --objective ari possible");
-      cmd->add_option("--exclude", o->exclude, "Further columns to leave out of the features")->delimiter(',');
+      cairn::cli::add_exclude(cmd, o->exclude, "Further columns to leave out of the features (they may hold text)");
       cmd->add_option("--density", o->density, "Density policy: inverse_sum (the paper's eq. 1.1) or sum_inverse")
           ->capture_default_str();
       cmd->add_option("--objective", o->objective,
                       "count (mean |clusters - objects|) or ari (1 - mean ARI, needs labels)")
           ->capture_default_str();
-      cmd->add_option("--seed", o->seed, "Seed of the search (results do not depend on the threads)")
-          ->capture_default_str();
-      cmd->add_option("--max-evaluations", o->max_evaluations, "Objective evaluations (each re-prunes every scene)")
+      cairn::cli::add_seed(cmd, o->seed, "Seed of the search (results do not depend on the threads)");
+      cmd->add_option("--max-evaluations", o->max_evaluations,
+                      "Objective evaluations, 1 ... 10000000 (each re-prunes every scene)")
           ->capture_default_str()
-          ->check(CLI::PositiveNumber);
-      cmd->add_option("--passes", o->passes, "Pruning passes (not trained)")
+          ->check(cairn::cli::count_in("--max-evaluations", 1, cairn::cli::max_evaluations));
+      cmd->add_option("--passes", o->passes, "Pruning passes, 1 ... 1000 (not trained)")
           ->capture_default_str()
-          ->check(CLI::PositiveNumber);
-      cmd->add_option("--threads", o->threads, "Threads (0 = all; results do not depend on it)")
-          ->check(CLI::NonNegativeNumber);
-      cmd->add_option("--output", o->output, "Write the trained parameters as JSON (for cairn cluster --params)");
+          ->check(cairn::cli::count_in("--passes", 1, cairn::cli::max_passes));
+      cairn::cli::add_threads(cmd, o->threads);
+      cairn::cli::add_output(cmd, o->output, "Write the trained parameters as JSON (for cairn cluster --params)");
       cmd->add_option("--scene-output", o->scene_output, "Write CSV set,scene,expected,found (clusters per scene)");
-      cmd->add_flag("--quiet", o->quiet, "No progress on stderr");
       cmd->callback([o] { run_train(*o); });
     }};
 

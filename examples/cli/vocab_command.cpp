@@ -41,7 +41,7 @@ struct FeatureTable {
 };
 
 FeatureTable read_features(const std::string& path, const char* command) {
-  if (path.empty()) cairn::throw_invalid_input(command, "--features", "is required");
+  if (path.empty()) cairn::throw_invalid_input(command, "--input", "is required");
   const cairn::io::CsvTable table = cairn::cli::load_table(path);
   const auto named = [&](std::string_view name, std::size_t position) -> std::size_t {
     if (table.has_header) {
@@ -60,10 +60,10 @@ FeatureTable read_features(const std::string& path, const char* command) {
   }
   const std::size_t fixed_columns = image_column < table.cols ? 3 : 2;
   if (table.cols <= fixed_columns || set_column == theta_column) {
-    cairn::throw_invalid_input(command, "--features", "\"" + path + "\"",
+    cairn::throw_invalid_input(command, "--input", "\"" + path + "\"",
                                "needs the columns set,theta and at least one descriptor column d0,d1,...");
   }
-  if (table.rows == 0) cairn::throw_invalid_input(command, "--features", "\"" + path + "\"", "holds no features");
+  if (table.rows == 0) cairn::throw_invalid_input(command, "--input", "\"" + path + "\"", "holds no features");
   FeatureTable f;
   std::vector<std::size_t> excluded{set_column, theta_column};
   if (image_column < table.cols) excluded.push_back(image_column), f.has_image = true;
@@ -406,17 +406,20 @@ const cairn::cli::RegisterCommand registration{
 
       auto d = std::make_shared<DistancesCliOptions>();
       auto* distances = cmd->add_subcommand("distances", "Write the set-distance matrix of a feature table");
-      distances->add_option("--features", d->features, "CSV set,theta,d0,d1,... (one row per feature; \"-\" = stdin)");
-      distances->add_option("--output", d->output,
-                            "CSV of the set distances, one row per set (first-appearance order)");
+      distances->add_option("--input,--features", d->features,
+                            "CSV set,theta,d0,d1,... (one row per feature; \"-\" = standard input; --features is the "
+                            "older spelling)");
+      cairn::cli::add_output(distances, d->output,
+                             "CSV of the set distances, one row per set (first-appearance order)");
       distances->add_option("--symmetrise", d->symmetrise, "none, max, mean or min (max)");
       add_penalty_options(distances, d->penalty);
-      distances->add_option("--threads", d->threads, "Threads (0 = all; results do not depend on it)");
+      cairn::cli::add_threads(distances, d->threads);
       distances->callback([d] { run_distances(*d); });
 
       auto b = std::make_shared<BuildCliOptions>();
       auto* build = cmd->add_subcommand("build", "Build a vocabulary from a feature table and save it");
-      build->add_option("--features", b->features, "CSV set,theta,d0,d1,...");
+      build->add_option("--input,--features", b->features,
+                        "CSV set,theta,d0,d1,... (\"-\" = standard input; --features is the older spelling)");
       build->add_option("--output", b->output, "The vocabulary file to write");
       build->add_option("--clustering", b->clustering, "dbscan or agglomerative (dbscan)");
       build->add_option("--epsilon", b->epsilon, "DBSCAN's epsilon on the set distances (0.1)");
@@ -426,22 +429,23 @@ const cairn::cli::RegisterCommand registration{
       build->add_option("--symmetrise", b->symmetrise, "How the set distances are made symmetric: max, mean, min");
       build->add_option("--words", b->words, "K, the total number of words (1000)");
       build->add_flag("--kmeans", b->kmeans, "The plain k-means baseline of K words instead (no classes)");
-      build->add_option("--seed", b->seed, "Seed of k-means");
+      cairn::cli::add_seed(build, b->seed, "Seed of k-means");
       add_penalty_options(build, b->penalty);
-      build->add_option("--threads", b->threads, "Threads (0 = all; results do not depend on it)");
+      cairn::cli::add_threads(build, b->threads);
       build->callback([b] { run_build(*b); });
 
       auto a = std::make_shared<AssignCliOptions>();
       auto* assign = cmd->add_subcommand("assign", "Assign features to the words of a vocabulary");
       assign->add_option("--vocabulary", a->vocabulary, "The vocabulary file");
-      assign->add_option("--features", a->features,
-                         "CSV set,theta,d0,d1,... (an optional column named image groups the histograms)");
+      assign->add_option("--input,--features", a->features,
+                         "CSV set,theta,d0,d1,... (an optional column named image groups the histograms; \"-\" = "
+                         "standard input; --features is the older spelling)");
       assign->add_option("--match-threshold", a->match_threshold, "th_M: assigned when d < th_M (inf)");
-      assign->add_option("--output", a->output, "CSV row,word,class,nearest,distance (word and class -1: none)");
+      cairn::cli::add_output(assign, a->output, "CSV row,word,class,nearest,distance (word and class -1: none)");
       assign->add_option("--histograms", a->histograms,
                          "CSV of bag-of-words histograms, one row per image (the image column, else the set column)");
       assign->add_flag("--sparse", a->sparse, "Write the histograms as row,word,count triples");
-      assign->add_option("--threads", a->threads, "Threads (0 = all; results do not depend on it)");
+      cairn::cli::add_threads(assign, a->threads);
       assign->callback([a] { run_assign(*a); });
 
       auto path = std::make_shared<std::string>();
@@ -452,12 +456,12 @@ const cairn::cli::RegisterCommand registration{
       auto g = std::make_shared<GenerateCliOptions>();
       auto* generate =
           cmd->add_subcommand("generate", "Write a synthetic ceiling-camera feature table (set,theta,d0,...)");
-      generate->add_option("--output", g->output, "CSV set,theta,d0,d1,...")->required();
+      cairn::cli::add_output(generate, g->output, "CSV set,theta,d0,d1,...")->required();
       generate->add_option("--truth", g->truth, "CSV row,frame,object,instance,kind (object -1: unannotated)");
       generate->add_option("--waypoints", g->waypoints, "Route waypoints (8)");
       generate->add_option("--descriptor-size", g->descriptor_size, "Descriptor length (32)");
       generate->add_option("--world-seed", g->world_seed, "Seed of the world (1)");
-      generate->add_option("--seed", g->seed, "Seed of the route and tracking (2)");
+      cairn::cli::add_seed(generate, g->seed, "Seed of the route and tracking");
       generate->add_flag("--image-column", g->image_column,
                          "Add a column image (the frame), which cairn vocab assign groups histograms by");
       generate->callback([g] { run_generate(*g); });

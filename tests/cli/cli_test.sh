@@ -11,7 +11,7 @@ passed=0
 failed=0
 
 # expect CODE NAME -- COMMAND...: runs COMMAND, checks its exit code; on an expected error (2) also checks
-# that stderr is exactly one line starting with "cairn: ".
+# that stderr is exactly one line starting with "cairn: " or "cairn <subcommand>: ".
 expect() {
   local code=$1 name=$2
   shift 3
@@ -22,7 +22,7 @@ expect() {
   if [ "$code" -eq 2 ]; then
     local lines
     lines=$(wc -l <"$work/err.txt")
-    if [ "$lines" -ne 1 ] || ! grep -q '^cairn: ' "$work/err.txt"; then ok=0; fi
+    if [ "$lines" -ne 1 ] || ! grep -q '^cairn\( [a-z][a-z-]*\)*: ' "$work/err.txt"; then ok=0; fi
   fi
   if [ $ok -eq 1 ]; then
     passed=$((passed + 1))

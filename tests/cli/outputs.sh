@@ -1,9 +1,9 @@
 # Output files of the `cairn` tool: written whole or not at all, never over an input, write errors reported.
 # Sourced by cli_test.sh (expect, contains, $cairn, $data, $work).
 
-# one_line NAME: the last command's stderr is exactly one line starting with "cairn: ".
+# one_line NAME: the last command's stderr is exactly one line starting with "cairn <subcommand>: ".
 one_line() {
-  if [ "$(wc -l <"$work/err.txt")" -eq 1 ] && grep -q '^cairn: ' "$work/err.txt"; then
+  if [ "$(wc -l <"$work/err.txt")" -eq 1 ] && grep -q '^cairn\( [a-z][a-z-]*\)*: ' "$work/err.txt"; then
     passed=$((passed + 1))
   else
     failed=$((failed + 1))

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cstddef>
+#include <functional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -61,10 +62,32 @@ enum class CsvHeader {
   absent,   ///< the first row is data
 };
 
+struct CsvTable;
+
 struct CsvOptions {
   char delimiter = ',';  ///< field separator; must not be a quote, a line break, a digit, a letter, + - .
   CsvHeader header = CsvHeader::detect;
   bool allow_non_finite = false;  ///< accept nan / inf / infinity (any case, optional sign) in data fields
+  /// The columns to read, by header name or 0-based number (names win, as in CsvTable::column); empty: every
+  /// column. Any other column is skipped unread: its fields may hold any text (a quoted field must still be
+  /// closed on its line), and the table holds NaN there. Names that match no column are ignored here: the
+  /// caller's own look-up (CsvTable::column) reports them.
+  std::vector<std::string> used_columns;
+  /// Columns skipped unread, as if left out of used_columns (an excluded text column, say).
+  std::vector<std::string> skipped_columns;
+  /// Columns read as text into CsvTable::text (class labels as words, say), not parsed as numbers.
+  std::vector<std::string> text_columns;
+  /// Called once the first row is read, before any data row, with the table so far (names, cols, has_header,
+  /// source, kinds; no values yet): a caller can check its column names there and throw to stop reading, so
+  /// that a misspelled name is reported before a column it meant to skip fails to parse.
+  std::function<void(const CsvTable&)> on_header;
+};
+
+/// How a column of a CsvTable was read.
+enum class CsvColumnKind : unsigned char {
+  number,   ///< parsed as numbers (the values)
+  text,     ///< kept as text (CsvTable::text)
+  skipped,  ///< not read (NaN in the values)
 };
 
 /// A numeric table: column names and row-major values.
@@ -77,6 +100,16 @@ struct CsvTable {
   std::vector<double> values;  ///< row-major, rows * cols
   bool has_header = false;
   std::string source;  ///< file name used in messages
+  /// How each column was read; empty when every column is numbers (no used/skipped/text columns were given).
+  std::vector<CsvColumnKind> kinds;
+  /// The fields of each text column (CsvOptions::text_columns), rows strings each; empty vectors for the other
+  /// columns; empty when no column is text.
+  std::vector<std::vector<std::string>> text;
+
+  /// How column c was read (number when kinds is empty). Unchecked c.
+  [[nodiscard]] CsvColumnKind kind(std::size_t c) const noexcept {
+    return kinds.empty() ? CsvColumnKind::number : kinds[c];
+  }
 
   /// Value at row r, column c (0-based, unchecked).
   double operator()(std::size_t r, std::size_t c) const noexcept { return values[r * cols + c]; }
@@ -86,7 +119,7 @@ struct CsvTable {
   /// Throws cairn::invalid_input naming the column and listing the available names.
   [[nodiscard]] std::size_t column(std::string_view name_or_number) const;
 
-  /// A copy of column c. O(rows). Throws cairn::invalid_input when c >= cols.
+  /// A copy of column c. O(rows). Throws cairn::invalid_input when c >= cols or column c was not read as numbers.
   [[nodiscard]] std::vector<double> column_values(std::size_t c) const;
 
   /// The values as a rows x cols row-major Eigen matrix, without copying (valid while the table lives).
@@ -96,7 +129,7 @@ struct CsvTable {
   }
 
   /// The columns `selected`, in that order, as a new matrix (e.g. the feature columns). O(rows * selected).
-  /// Throws cairn::invalid_input for an index >= cols or an empty selection.
+  /// Throws cairn::invalid_input for an index >= cols, a column not read as numbers or an empty selection.
   [[nodiscard]] RowMajorMatrix columns(std::span<const std::size_t> selected) const;
 
   /// Every column except `excluded` (e.g. a label column), in file order. O(rows * cols).
@@ -110,6 +143,15 @@ inline void check_column_index(const CsvTable& table, std::string_view function,
   if (c >= table.cols) {
     throw_invalid(function, "column", c,
                   "must be less than the number of columns (" + std::to_string(table.cols) + ") of " + table.source);
+  }
+}
+
+inline void check_numeric_column(const CsvTable& table, std::string_view function, std::size_t c) {
+  check_column_index(table, function, c);
+  if (table.kind(c) != CsvColumnKind::number) {
+    throw_invalid(function, "column", quote_for_message(table.names[c]),
+                  table.kind(c) == CsvColumnKind::text ? "was read as text, not numbers"
+                                                       : "was not read (not among the used columns)");
   }
 }
 
@@ -133,7 +175,7 @@ inline std::size_t CsvTable::column(std::string_view name_or_number) const {
 }
 
 inline std::vector<double> CsvTable::column_values(std::size_t c) const {
-  detail::check_column_index(*this, "cairn::io::CsvTable::column_values", c);
+  detail::check_numeric_column(*this, "cairn::io::CsvTable::column_values", c);
   std::vector<double> out(rows);
   for (std::size_t r = 0; r < rows; ++r) out[r] = values[r * cols + c];
   return out;
@@ -142,7 +184,7 @@ inline std::vector<double> CsvTable::column_values(std::size_t c) const {
 inline CsvTable::RowMajorMatrix CsvTable::columns(std::span<const std::size_t> selected) const {
   constexpr std::string_view function = "cairn::io::CsvTable::columns";
   if (selected.empty()) detail::throw_invalid(function, "selected", "must name at least one column");
-  for (const std::size_t c : selected) detail::check_column_index(*this, function, c);
+  for (const std::size_t c : selected) detail::check_numeric_column(*this, function, c);
   RowMajorMatrix out(static_cast<Eigen::Index>(rows), static_cast<Eigen::Index>(selected.size()));
   double* dst = out.data();
   for (std::size_t r = 0; r < rows; ++r) {

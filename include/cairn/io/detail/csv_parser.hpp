@@ -63,15 +63,34 @@ class CsvParser {
     table.has_header = header;
     if (header) {
       table.names = header_names(first);
+      resolve_kinds(table);
+      if (options_.on_header) options_.on_header(table);
       if (p_ == end_) fail(line_, 1, "header row but no data rows");
     } else {
       for (std::size_t c = 0; c < table.cols; ++c) table.names.push_back(std::to_string(c));
+      resolve_kinds(table);
+      if (options_.on_header) options_.on_header(table);
       for (std::size_t c = 0; c < first.size(); ++c) {
-        table.values.push_back(number_from_raw(first[c], c, table));
+        switch (table.kind(c)) {
+          case CsvColumnKind::number:
+            table.values.push_back(number_from_raw(first[c], c, table));
+            break;
+          case CsvColumnKind::text:
+            table.values.push_back(std::nan(""));
+            table.text[c].push_back(first[c].text);
+            break;
+          case CsvColumnKind::skipped:
+            table.values.push_back(std::nan(""));
+            break;
+        }
       }
       table.rows = 1;
     }
-    read_data_rows(table);
+    if (table.kinds.empty()) {
+      read_data_rows(table);
+    } else {
+      read_selected_rows(table);
+    }
     return table;
   }
 
@@ -81,6 +100,43 @@ class CsvParser {
     const char* stop = nullptr;
     const char* last = text.data() + text.size();
     return scan_number(text.data(), last, value, stop) != number_status::not_a_number && stop == last;
+  }
+
+  /// The index of `name` (a header name, else a 0-based number below cols), or cols when it names no column.
+  static std::size_t find_column(const CsvTable& table, const std::string& name) {
+    for (std::size_t c = 0; c < table.names.size(); ++c) {
+      if (table.names[c] == name) return c;
+    }
+    if (name.empty() || !std::all_of(name.begin(), name.end(), [](char ch) { return ch >= '0' && ch <= '9'; })) {
+      return table.cols;
+    }
+    std::size_t c = 0;
+    for (const char ch : name) {
+      c = c * 10 + static_cast<std::size_t>(ch - '0');
+      if (c >= table.cols) return table.cols;
+    }
+    return c;
+  }
+
+  /// table.kinds and table.text from options_.used_columns / skipped_columns / text_columns (nothing when all
+  /// three are empty: every column is numbers, the fast path).
+  void resolve_kinds(CsvTable& table) const {
+    if (options_.used_columns.empty() && options_.skipped_columns.empty() && options_.text_columns.empty()) return;
+    const CsvColumnKind unnamed = options_.used_columns.empty() ? CsvColumnKind::number : CsvColumnKind::skipped;
+    table.kinds.assign(table.cols, unnamed);
+    for (const auto& name : options_.used_columns) {
+      const std::size_t c = find_column(table, name);
+      if (c < table.cols) table.kinds[c] = CsvColumnKind::number;
+    }
+    for (const auto& name : options_.skipped_columns) {
+      const std::size_t c = find_column(table, name);
+      if (c < table.cols) table.kinds[c] = CsvColumnKind::skipped;
+    }
+    for (const auto& name : options_.text_columns) {
+      const std::size_t c = find_column(table, name);
+      if (c < table.cols) table.kinds[c] = CsvColumnKind::text;
+    }
+    table.text.assign(table.cols, {});
   }
 
   [[noreturn]] void fail(std::size_t line, std::size_t column, std::string problem) const {
@@ -353,6 +409,91 @@ class CsvParser {
         cairn::detail::advise_huge_pages(table.values.data() + table.values.size(),
                                          (capacity - table.values.size()) * sizeof(double));
       }
+    }
+  }
+
+  /// A text or skipped field at p_: quoted (closed on its line, "" is a quote) or up to the delimiter or the row
+  /// end, spaces around it trimmed. Leaves p_ on the delimiter or line break after it; appends the text to `out`
+  /// when given.
+  void read_text_field(std::string* out) {
+    const char* p = p_;
+    while (p != end_ && is_space(*p)) ++p;
+    if (p != end_ && *p == '"') {
+      const char* open = p;
+      ++p;
+      std::string text;
+      while (true) {
+        if (p == end_ || *p == '\n') fail(line_, column_of(open), "unterminated quoted field");
+        if (*p == '"') {
+          if (p + 1 != end_ && p[1] == '"') {
+            text.push_back('"');
+            p += 2;
+            continue;
+          }
+          ++p;
+          break;
+        }
+        text.push_back(*p++);
+      }
+      while (p != end_ && is_space(*p)) ++p;
+      if (p != end_ && *p != options_.delimiter && !at_row_end(p)) {
+        fail(line_, column_of(p), "unexpected character after a closing quote");
+      }
+      if (out != nullptr) *out = std::move(text);
+      p_ = p;
+      return;
+    }
+    const char* start = p;
+    while (p != end_ && *p != options_.delimiter && *p != '\n' && !(*p == '\r' && at_row_end(p))) ++p;
+    const char* stop = p;
+    while (stop != start && is_space(stop[-1])) --stop;
+    if (out != nullptr) out->assign(start, stop);
+    p_ = p;
+  }
+
+  /// The data rows when some columns are text or skipped (CsvOptions::used_columns and friends): each field by
+  /// its column's kind, the same row checks as read_data_rows.
+  void read_selected_rows(CsvTable& table) {
+    const std::size_t cols = table.cols;
+    std::string text;
+    while (p_ != end_) {
+      {
+        const char* q = p_;
+        while (q != end_ && is_space(*q)) ++q;
+        if (at_row_end(q)) {
+          fail(line_, column_of(q),
+               cols == 1 ? "blank line; expected a field" : "blank line; expected " + std::to_string(cols) + " fields");
+        }
+      }
+      for (std::size_t c = 0; c < cols; ++c) {
+        switch (table.kinds[c]) {
+          case CsvColumnKind::number:
+            table.values.push_back(read_field(c, table));
+            break;
+          case CsvColumnKind::text:
+            read_text_field(&text);
+            table.values.push_back(std::nan(""));
+            table.text[c].push_back(std::move(text));
+            text.clear();
+            break;
+          case CsvColumnKind::skipped:
+            read_text_field(nullptr);
+            table.values.push_back(std::nan(""));
+            break;
+        }
+        if (c + 1 < cols) {
+          if (p_ != end_ && *p_ == options_.delimiter) {
+            ++p_;
+          } else {
+            fail(line_, column_of(p_),
+                 "row has " + std::to_string(c + 1) + (c == 0 ? " field" : " fields") + ", expected " +
+                     std::to_string(cols));
+          }
+        }
+      }
+      if (p_ != end_ && *p_ == options_.delimiter) fail_too_many(table);
+      next_line(p_);
+      ++table.rows;
     }
   }
 

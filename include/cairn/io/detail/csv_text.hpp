@@ -11,10 +11,29 @@
 
 namespace cairn::io::detail {
 
+/// `"text"` for a message: at most 40 bytes shown, control bytes escaped (\t \n \r \0, others \xNN) so that a
+/// field never reaches a terminal raw nor cuts a C-string message at a NUL.
 inline std::string quote_for_message(std::string_view text) {
   constexpr std::size_t max_shown = 40;
+  constexpr char hex[] = "0123456789abcdef";
   std::string out = "\"";
-  out.append(text.substr(0, max_shown));
+  for (const char ch : text.substr(0, max_shown)) {
+    const auto byte = static_cast<unsigned char>(ch);
+    if (ch == '\t') {
+      out.append("\\t");
+    } else if (ch == '\n') {
+      out.append("\\n");
+    } else if (ch == '\r') {
+      out.append("\\r");
+    } else if (ch == '\0') {
+      out.append("\\0");
+    } else if (byte < 0x20 || byte == 0x7f) {
+      out.append("\\x").push_back(hex[byte >> 4]);
+      out.push_back(hex[byte & 0xf]);
+    } else {
+      out.push_back(ch);
+    }
+  }
   if (text.size() > max_shown) out.append("...");
   return out.append("\"");
 }
