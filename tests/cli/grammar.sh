@@ -29,15 +29,18 @@ expect 2 "nested subcommand prefix" -- "$cairn" roc compare --input no_such.csv 
 contains "prefix is cairn roc compare" err.txt '^cairn roc compare: '
 
 # ---- unknown subcommands and misspelled flags -------------------------------------------------------------
+reliability_row cli.tool.unknown_subcommand
 expect 2 "unknown subcommand" -- "$cairn" clustr --input x.csv
 contains "unknown subcommand says so" err.txt 'is not a cairn subcommand'
 contains "unknown subcommand: did you mean" err.txt 'did you mean "cluster"?'
 not_contains "unknown subcommand is not 'a subcommand is required'" err.txt 'A subcommand is required'
 expect 2 "unknown nested subcommand" -- "$cairn" vocab biuld
 contains "unknown nested subcommand: did you mean" err.txt '^cairn vocab: subcommand = "biuld": is not a subcommand of cairn vocab; did you mean "build"?'
+reliability_row cli.tool.unknown_option
 expect 2 "misspelled flag" -- "$cairn" roc --inptu "$roc_data" --score discrepancy_mm --label obstacle
 contains "misspelled flag named" err.txt 'unknown option --inptu'
 contains "misspelled flag: did you mean" err.txt 'did you mean "--input"?'
+reliability_row cli.roc.unknown_column
 expect 2 "misspelled column" -- "$cairn" roc --input "$roc_data" --score discrepancy_mm --label obstacel
 contains "misspelled column: the flag" err.txt '^cairn roc: --label = "obstacel": no such column'
 contains "misspelled column: did you mean" err.txt 'did you mean "obstacle"?'
@@ -47,15 +50,18 @@ expect 2 "a subcommand is required" -- "$cairn" dcm
 contains "needs a subcommand lists them" err.txt '^cairn dcm: needs a subcommand: fit'
 
 # ---- --threads: capped at the hardware's threads, with a note unless --quiet -------------------------------
+reliability_row cli.tool.threads_huge
 expect 0 "threads above the hardware" -- "$cairn" kmeans --input "$scene" --k 2 --threads 100000 --output km.csv
 contains "threads capped: a note" err.txt '^cairn kmeans: note: --threads 100000 is more than the [0-9]* hardware threads'
 expect 0 "threads capped quietly" -- "$cairn" kmeans --input "$scene" --k 2 --threads 100000 --output km.csv --quiet
 check "--quiet: nothing on stderr" test ! -s err.txt
+reliability_row cli.tool.threads_negative
 expect 2 "threads negative" -- "$cairn" tree --input "$scene" --threads -1
 contains "threads negative: our words" err.txt '^cairn tree: --threads = "-1": must be a whole number >= 0$'
 not_contains "threads negative: no 309-digit number" err.txt '17976931348623157'
 
 # ---- --seed: negative is an error, not a wrap -------------------------------------------------------------
+reliability_row cli.tool.seed_negative
 expect 2 "seed -1" -- "$cairn" kmeans --input "$scene" --k 2 --seed -1
 contains "seed -1 named" err.txt '^cairn kmeans: --seed = "-1": must be a whole number >= 0$'
 expect 2 "seed in hex" -- "$cairn" roc --input "$roc_data" --score discrepancy_mm --label obstacle --seed 0x10
@@ -73,6 +79,7 @@ expect 2 "train passes 0" -- "$cairn" train --input x.csv --scene-column s --cou
 contains "train passes 0: our words" err.txt '^cairn train: --passes = "0": must be a whole number from 1 to 1000$'
 expect 2 "bootstrap 20000000" -- "$cairn" roc --input "$roc_data" --score discrepancy_mm --label obstacle --bootstrap 20000000
 contains "bootstrap bounded" err.txt '^cairn roc: --bootstrap = "20000000": must be a whole number from 0 to 1000000$'
+reliability_row cli.roc.bootstrap_negative
 expect 2 "bootstrap -1" -- "$cairn" roc --input "$roc_data" --score discrepancy_mm --label obstacle --bootstrap -1
 contains "bootstrap -1: not an internal error" err.txt '^cairn roc: --bootstrap = "-1": must be a whole number'
 expect 2 "k -1" -- "$cairn" kmeans --input "$scene" --k -1
@@ -80,15 +87,19 @@ contains "k -1 named" err.txt '^cairn kmeans: --k = "-1": must be a whole number
 
 # ---- parameter files and folders that are not what they should be (exit 2, never "internal error") --------
 mkdir -p params_dir
+reliability_row cli.cluster.params_directory
 expect 2 "params is a directory" -- "$cairn" cluster --input "$scene" --params params_dir
 contains "params directory said" err.txt '^cairn cluster: --params = "params_dir": is a directory'
 printf '{"C1": 1e400}\n' >huge_params.json
+reliability_row cli.cluster.params_out_of_range
 expect 2 "params with 1e400" -- "$cairn" cluster --input "$scene" --params huge_params.json
 contains "params 1e400 said" err.txt 'out of the range of double'
 not_contains "params 1e400: no internal error" err.txt 'internal error'
 printf '{"passes": 1000000}\n' >many_passes.json
+reliability_row cli.cluster.params_passes_huge
 expect 2 "params passes 1000000" -- "$cairn" cluster --input "$scene" --params many_passes.json
 : >not_a_folder
+reliability_row cli.demo.output_dir_file
 expect 2 "demo output-dir is a file" -- "$cairn" demo --output-dir not_a_folder
 contains "demo output-dir said" err.txt '^cairn demo: --output-dir = "not_a_folder": is a file, not a folder'
 
@@ -127,21 +138,25 @@ check "still no file named -" test ! -e ./-
 
 # ---- messages: control bytes and NUL escaped, never raw nor cut ------------------------------------------
 printf 'a,b\n1,2\n3,x\000y\033z\n' >nul_cell.csv
+reliability_row cli.cluster.control_bytes
 expect 2 "NUL in a cell" -- "$cairn" cluster --input nul_cell.csv
 contains "NUL shown escaped, message not cut" err.txt 'x\\0y\\x1bz'
 check "no raw escape byte on stderr" bash -c "! grep -q $'\\033' err.txt"
 
 # ---- labels: --positive, words, mixed -1/0/1 -------------------------------------------------------------
+reliability_row cli.roc.positive_absent
 expect 2 "positive never occurs" -- "$cairn" roc --input "$roc_data" --score discrepancy_mm --label obstacle --positive 7
 contains "positive 7 never occurs" err.txt '^cairn roc: --positive = "7": never occurs in the --label column "obstacle"'
 contains "positive 7 lists the values" err.txt 'values: "0", "1"'
 printf 's,y\n0.1,-1\n0.4,0\n0.35,1\n0.8,1\n' >mixed_labels.csv
+reliability_row cli.roc.mixed_labels
 expect 2 "mixed -1/0/1 labels" -- "$cairn" roc --input mixed_labels.csv --score s --label y
 contains "mixed labels rejected" err.txt 'holds -1, 0 and 1'
 printf 'id,radius,texture,diagnosis\na,1.0,2.0,benign\nb,2.0,1.5,malignant\nc,1.5,1.0,benign\nd,3.0,2.5,malignant\ne,0.5,0.5,benign\n' >words.csv
 expect 0 "roc with word labels" -- "$cairn" roc --input words.csv --score radius --label diagnosis --positive malignant
 contains "word labels: AUC 1" out.txt '"auc": 1.0'
 contains "word labels: 2 positives" out.txt '"positives": 2'
+reliability_row cli.roc.text_labels_without_positive
 expect 2 "word labels without --positive" -- "$cairn" roc --input words.csv --score radius --label diagnosis
 contains "word labels: asks for --positive" err.txt 'labels are text; name the positive class with --positive VALUE (values: "benign", "malignant")'
 expect 2 "word labels: positive misspelled" -- "$cairn" roc --input words.csv --score radius --label diagnosis --positive malignnat
@@ -151,6 +166,7 @@ contains "positive misspelled: did you mean" err.txt 'did you mean "malignant"?'
 expect 0 "kmeans excludes text columns" -- "$cairn" kmeans --input words.csv --exclude id,diagnosis --k 2 --output w.csv
 contains "kmeans on the numeric columns" out.txt '"dimension": 2'
 expect 0 "cluster excludes a text column" -- "$cairn" cluster --input words.csv --exclude id,diagnosis --output w.csv
+reliability_row cli.cluster.text_in_used_column
 expect 2 "cluster with a text column in use" -- "$cairn" cluster --input words.csv --exclude id
 contains "text in a used column: row and column" err.txt 'words.csv:2:[0-9]*: field 4 (column "diagnosis") = "benign": not a number'
 expect 0 "cluster --truth with words" -- "$cairn" cluster --input words.csv --exclude id --truth diagnosis --output w.csv
@@ -173,6 +189,7 @@ expect 2 "truth misspelled" -- "$cairn" cluster --input two_groups.csv --truth g
 contains "truth misspelled: did you mean" err.txt '^cairn cluster: --truth = "gruop": no such column.*did you mean "group"?'
 
 # ---- --reject on a zone that does not exist -------------------------------------------------------------
+reliability_row cli.roc.reject_missing_zone
 expect 2 "reject on a missing zone" -- "$cairn" roc --input "$roc_data" --score discrepancy_mm --label obstacle --zone zone --reject 9:20:85
 contains "reject: the zone does not occur" err.txt 'zone 9 does not occur in the --zone column "zone"'
 expect 0 "reject on a zone that exists" -- "$cairn" roc --input "$roc_data" --score discrepancy_mm --label obstacle --zone zone --reject 1:20:85
@@ -208,6 +225,7 @@ expect 2 "preset misspelled" -- "$cairn" cluster --input "$scene" --preset papr
 contains "preset misspelled: did you mean" err.txt 'did you mean "paper"?'
 
 # ---- --max-memory -------------------------------------------------------------------------------------
+reliability_row cli.cluster.max_memory
 expect 2 "max-memory too small for the input" -- "$cairn" cluster --input "$scene" --max-memory 1000
 contains "max-memory: the size and the limit" err.txt '^cairn cluster: memory to read .*scene_1.csv of .* exceeds the memory limit of 1.0 kB'
 expect 0 "max-memory 4G" -- "$cairn" cluster --input "$scene" --max-memory 4G --output m.csv
