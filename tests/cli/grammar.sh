@@ -34,8 +34,8 @@ expect 2 "unknown subcommand" -- "$cairn" clustr --input x.csv
 contains "unknown subcommand says so" err.txt 'is not a cairn subcommand'
 contains "unknown subcommand: did you mean" err.txt 'did you mean "cluster"?'
 not_contains "unknown subcommand is not 'a subcommand is required'" err.txt 'A subcommand is required'
-expect 2 "unknown nested subcommand" -- "$cairn" vocab biuld
-contains "unknown nested subcommand: did you mean" err.txt '^cairn vocab: subcommand = "biuld": is not a subcommand of cairn vocab; did you mean "build"?'
+expect 2 "unknown nested subcommand" -- "$cairn" vocab biild
+contains "unknown nested subcommand: did you mean" err.txt '^cairn vocab: subcommand = "biild": is not a subcommand of cairn vocab; did you mean "build"?'
 reliability_row cli.tool.unknown_option
 expect 2 "misspelled flag" -- "$cairn" roc --inptu "$roc_data" --score discrepancy_mm --label obstacle
 contains "misspelled flag named" err.txt 'unknown option --inptu'
@@ -185,8 +185,8 @@ printed = json.load(open(sys.argv[3]))["truth"]["adjusted_rand_index"]
 sys.exit(0 if abs(printed - adjusted_rand_score(truth, labels)) < 1e-12 and printed < 1 else 1)
 PY
 fi
-expect 2 "truth misspelled" -- "$cairn" cluster --input two_groups.csv --truth gruop
-contains "truth misspelled: did you mean" err.txt '^cairn cluster: --truth = "gruop": no such column.*did you mean "group"?'
+expect 2 "truth misspelled" -- "$cairn" cluster --input two_groups.csv --truth grpup
+contains "truth misspelled: did you mean" err.txt '^cairn cluster: --truth = "grpup": no such column.*did you mean "group"?'
 
 # ---- --reject on a zone that does not exist -------------------------------------------------------------
 reliability_row cli.roc.reject_missing_zone

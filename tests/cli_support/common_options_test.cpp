@@ -41,8 +41,7 @@ TEST_CASE("CSV reader: skipped and text columns", "[cli_support][csv]") {
   CsvOptions options;
   options.skipped_columns = {"name"};
   options.text_columns = {"diagnosis"};
-  const auto table =
-      parse_csv("name,radius,diagnosis\nann,1.5,benign\n\"bob, jr\",2.5,\"malignant\"\n", "t", options);
+  const auto table = parse_csv("name,radius,diagnosis\nann,1.5,benign\n\"bob, jr\",2.5,\"malignant\"\n", "t", options);
   CHECK(table.kind(0) == CsvColumnKind::skipped);
   CHECK(table.kind(1) == CsvColumnKind::number);
   CHECK(table.kind(2) == CsvColumnKind::text);
@@ -77,7 +76,8 @@ TEST_CASE("CSV messages escape control bytes and NUL", "[cli_support][csv]") {
 }
 
 TEST_CASE("edit distance and did you mean", "[cli_support]") {
-  CHECK(cairn::cli::edit_distance("input", "inptu") == 2);
+  CHECK(cairn::cli::edit_distance("input", "inptu") == 2);  // Levenshtein: a swap of neighbours is two edits
+  CHECK(cairn::cli::edit_distance("biild", "build") == 1);
   CHECK(cairn::cli::edit_distance("", "abc") == 3);
   CHECK(cairn::cli::edit_distance("Label", "label") == 0);
   CHECK(cairn::cli::edit_distance("kitten", "sitting") == 3);
