@@ -679,9 +679,10 @@ def main():
                     try:
                         for m, fut in zip(mutants, futures):
                             record(m, *fut.result())
-                    except BaseException:
+                    except BaseException:  # before the pool waits for its running jobs: stop them
                         for fut in futures:
                             fut.cancel()
+                        runner.stop_all()
                         raise
             killed = counts["killed"] + counts["timeout"]
             tried = killed + counts["survived"]
