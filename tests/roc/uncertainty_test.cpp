@@ -187,10 +187,10 @@ TEST_CASE("delong, delong_ci and delong_test match pROC 1.18.0", "[roc][delong][
 
 TEST_CASE("hanley_mcneil_se: unequal class sizes, Q1 with the positives and Q2 with the negatives",
           "[roc][hanley-mcneil]") {
-  // Hanley & McNeil (1982), eq. 2: SE² = [A(1 − A) + (n_A − 1)(Q1 − A²) + (n_N − 1)(Q2 − A²)] / (n_A n_N), with
-  // Q1 = A/(2 − A) (two abnormal cases against one normal) and Q2 = 2A²/(1 + A) (one abnormal against two normals);
-  // n_A counts the abnormal (positive) cases. By hand for A = 0.8, n_A = 10, n_N = 40: Q1 = 2/3, Q2 = 32/45,
-  // SE² = (0.16 + 9 · (2/3 − 0.64) + 39 · (32/45 − 0.64)) / 400 = 0.00793333…, SE = 0.0890693…
+  // Hanley & McNeil (1982), the standard error of the area: SE² = [A(1 − A) + (n_A − 1)(Q1 − A²) + (n_N − 1)(Q2 − A²)]
+  // / (n_A n_N), with Q1 = A/(2 − A) (two abnormal cases against one normal) and Q2 = 2A²/(1 + A) (one abnormal against
+  // two normals); n_A counts the abnormal (positive) cases. By hand for A = 0.8, n_A = 10, n_N = 40: Q1 = 2/3, Q2 =
+  // 32/45, SE² = (0.16 + 9 · (2/3 − 0.64) + 39 · (32/45 − 0.64)) / 400 = 0.00793333…, SE = 0.0890693…
   CHECK(cairn::hanley_mcneil_se(0.8, 10, 40) ==
         Approx(std::sqrt((0.16 + 9.0 * (2.0 / 3.0 - 0.64) + 39.0 * (32.0 / 45.0 - 0.64)) / 400.0)).epsilon(1e-14));
   CHECK(cairn::hanley_mcneil_se(0.8, 10, 40) == Approx(0.0890693).margin(1e-7));
