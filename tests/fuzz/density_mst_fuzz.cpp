@@ -122,7 +122,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       if (!cairn_fuzz::documented([&] { prediction = clusterer.predict(point); })) {
         cairn_fuzz::fail("predict refused a training point");
       }
-      check(prediction.label == pruned.labels[i], "a training point predicted into another cluster");
+      // A query equal to training points takes the lowest-index one as parent, so a training point is predicted
+      // into the cluster of the first point equal to it (its own unless a duplicate before it was cut away).
+      std::size_t first = 0;
+      while (first < i && x.row(static_cast<Eigen::Index>(first)) != x.row(static_cast<Eigen::Index>(i))) ++first;
+      check(prediction.label == pruned.labels[first], "a training point predicted into another cluster");
     }
     cairn::DensityMstParameters r = q;
     r.density = p.density;
