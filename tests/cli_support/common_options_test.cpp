@@ -71,7 +71,7 @@ TEST_CASE("CSV reader: on_header sees the names before any row is parsed", "[cli
 }
 
 TEST_CASE("CSV messages escape control bytes and NUL", "[cli_support][csv]") {
-  const std::string text("a\n1\nx\0y\x1b", 9);
+  const std::string text("a\n1\nx\0y\x1b", 8);
   CHECK_THROWS_WITH(parse_csv(text, "t"), Catch::Contains("\"x\\0y\\x1b\": not a number"));
 }
 
