@@ -124,7 +124,7 @@ TEST_CASE("density-MST JSON: bad files and values are rejected naming the source
   const auto missing = temporary("does_not_exist.json");
   std::filesystem::remove(missing);
   CHECK(invalid_input_message([&] { (void)cairn::cli::read_density_mst_parameters(missing.string()); }) ==
-        "cairn: params file = \"" + missing.string() + "\": cannot be opened");
+        "cairn: --params = \"" + missing.string() + "\": no such file");
   const auto broken = temporary("broken.json");
   {
     std::ofstream out(broken);
@@ -133,6 +133,6 @@ TEST_CASE("density-MST JSON: bad files and values are rejected naming the source
   const std::string parse =
       invalid_input_message([&] { (void)cairn::cli::read_density_mst_parameters(broken.string()); });
   std::filesystem::remove(broken);
-  CHECK(parse.rfind(broken.string() + ": JSON = ", 0) == 0);
+  CHECK(parse.rfind("cairn: --params = \"" + broken.string() + "\": ", 0) == 0);
   CHECK(parse.find("is not valid JSON") != std::string::npos);
 }
