@@ -60,7 +60,7 @@ void print_clusters(const char* title, const cairn::DensityMstClustering& c, con
 int main() {
   const Scene scene = make_scene(42);
 
-  // Default parameters: the stability selection (clusters of at least 15 points) on the sum-inverse density tree.
+  // Default parameters: the rules of Mundhenk et al. 2004 with the values of DensityMstParameters::paper().
   cairn::DensityMstClusterer clusterer;
   const auto& clustering = clusterer.fit(scene.features);  // O(d n²) tree, then O(n) pruning
   print_clusters("default parameters", clustering, scene);

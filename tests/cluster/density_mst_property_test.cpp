@@ -350,11 +350,11 @@ TEST_CASE("re_prune is rejected before fit and for another density", "[density_m
                     Catch::Contains("re_prune") && Catch::Contains("fit() has not been called"));
   CHECK_THROWS_WITH(clusterer.predict(std::array<double, 2>{0, 0}), Catch::Contains("fit() has not been called"));
   clusterer.fit(blobs(1, 20, 2, 2));
-  // The density is the clusterer's policy (SumInverse, the default, here): parameters naming another one are
+  // The density is the clusterer's policy (InverseSum, the default, here): parameters naming another one are
   // rejected.
-  CHECK_THROWS_WITH(clusterer.re_prune(cairn::DensityMstParameters::paper()),
-                    Catch::Contains("parameters.density = inverse_sum") &&
-                        Catch::Contains("differs from the clusterer's density policy sum_inverse"));
+  CHECK_THROWS_WITH(clusterer.re_prune(cairn::DensityMstParameters::stability_selection()),
+                    Catch::Contains("parameters.density = sum_inverse") &&
+                        Catch::Contains("differs from the clusterer's density policy inverse_sum"));
   CHECK_THROWS_WITH(clusterer.re_prune({.passes = -1}), Catch::Contains("parameters.passes = -1"));
   CHECK_THROWS_WITH(clusterer.fit(Eigen::MatrixXd(0, 2)), Catch::Contains("points.size() = 0"));
   Eigen::MatrixXd bad = blobs(1, 5, 2, 1);
@@ -501,7 +501,8 @@ TEST_CASE("prune, stability selection, equals the recursive oracle on random tre
 // Three clean Gaussian blobs from scikit-learn (tests/fixtures/density_mst/blobs3.csv,
 // scripts/fixtures/blobs_sklearn.py: make_blobs(n_samples=300, centers=3, n_features=3, cluster_std=1.0,
 // random_state=s), s = 0..19).
-TEST_CASE("the defaults find the three blobs of make_blobs; the paper preset splits some", "[density_mst][defaults]") {
+TEST_CASE("the stability preset finds the three blobs of make_blobs; the paper preset splits some",
+          "[density_mst][defaults]") {
   std::ifstream in(std::string(CAIRN_SOURCE_DIR) + "/tests/fixtures/density_mst/blobs3.csv");
   REQUIRE(in);
   std::vector<std::vector<double>> rows(20);
@@ -528,13 +529,13 @@ TEST_CASE("the defaults find the three blobs of make_blobs; the paper preset spl
     }
     return good;
   };
-  CHECK(found(cairn::DensityMstParameters{}) == 20);
-  // The clusterer with its defaults is the same as prune on the sum-inverse tree.
-  cairn::DensityMstClusterer clusterer;
+  constexpr auto stability = cairn::DensityMstParameters::stability_selection();
+  CHECK(found(stability) == 20);
+  // The sum-inverse clusterer with the stability preset is the same as prune on the sum-inverse tree.
+  cairn::DensityMstClusterer<cairn::Euclidean, cairn::SumInverse> clusterer(stability);
   const Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>> x0(rows[0].data(), 300, 3);
   CHECK(clusterer.fit(x0).labels ==
-        cairn::prune(cairn::DensityTree(x0, cairn::Euclidean{}, cairn::SumInverse{}), cairn::DensityMstParameters{})
-            .labels);
+        cairn::prune(cairn::DensityTree(x0, cairn::Euclidean{}, cairn::SumInverse{}), stability).labels);
   // The rules with the values this library shipped before (measured: 13 of these 20 seeds).
   CHECK(found(cairn::DensityMstParameters::paper()) == 13);
 }

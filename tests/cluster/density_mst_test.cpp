@@ -284,10 +284,14 @@ TEST_CASE("DensityMstClusterer on a 1-D set whose tree is computed by hand", "[d
   CHECK(c.clusters[1].length_mean == 1.0);
 }
 
-// The defaults: the stability selection (Campello, Moulavi & Sander 2013, excess of mass) on the tree's edge lengths,
-// log scale, with clusters of at least min_members points, on the sum-inverse tree; the paper preset keeps the rules.
-TEST_CASE("DensityMstParameters: the defaults and the paper preset", "[density_mst][defaults]") {
-  constexpr cairn::DensityMstParameters d{};
+// The defaults are the paper preset (the rules); the stability preset: the excess-of-mass selection (Campello,
+// Moulavi & Sander 2013) on the tree's edge lengths, log scale, clusters of at least 15 points, sum-inverse tree.
+TEST_CASE("DensityMstParameters: the defaults, the paper preset and the stability preset", "[density_mst][defaults]") {
+  constexpr cairn::DensityMstParameters defaults{};
+  CHECK(defaults.selection == cairn::DensityMstSelection::rules);
+  CHECK(defaults.min_members == 10.0);
+  CHECK(defaults.density == cairn::DensityKind::inverse_sum);
+  constexpr auto d = cairn::DensityMstParameters::stability_selection();
   CHECK(d.selection == cairn::DensityMstSelection::stability);
   CHECK(d.min_members == 15.0);
   CHECK(d.density == cairn::DensityKind::sum_inverse);

@@ -1,6 +1,6 @@
 // Pruning the density tree into clusters, after Mundhenk et al. 2004 (§2.2, eq. 1.3): soft rules (edge length
 // against the component's mean and standard deviation; cluster size against the spread of subtree sizes) and hard
-// rules (maximum edge length, minimum members), in passes with per-component statistics — or, the default, the
+// rules (maximum edge length, minimum members), in passes with per-component statistics — or, as an option, the
 // tree's edges cut where the excess-of-mass stability of Campello et al. 2013 (HDBSCAN) selects clusters. The
 // parameters, their validation, the results (DensityMstClustering), cairn::prune and cairn::summarize. The clusterer
 // object that builds the tree, prunes it and places new points is in density_mst_clusterer.hpp.
@@ -76,9 +76,10 @@ enum class DensityMstSelection {
 /// inside c, and s(i) the size of the cluster the cut would make (see prune()).
 /// The rules' values are the paper's family with values from a grid search on synthetic scenes of 300 features in
 /// 14 dimensions with 1–8 objects (scripts/make_scene_data.py; docs/density_mst.md): paper() selects them.
-/// The defaults — selection = stability, min_members = 15, density = sum_inverse — were chosen on a generated family
-/// of Gaussian mixtures (bench/peers/hdbscan_family.py) and measured against HDBSCAN (docs/density_mst.md,
-/// "Defaults"); with them the rule members (C, K, L, passes) are not used.
+/// The defaults are paper()'s. stability_selection() — selection = stability, min_members = 15, density =
+/// sum_inverse — was chosen on a generated family of Gaussian mixtures (bench/peers/hdbscan_family.py) and measured
+/// against HDBSCAN (docs/density_mst.md, "Defaults"); with it the rule members (C, K, L, passes) are not used. It is
+/// not the default yet: parameters written member by member ({.C1 = 3}) must keep meaning the rules.
 /// Valid: C, K finite (any sign); L ≥ 0 or +∞ (+∞ disables the hard cut); min_members finite and ≥ 0;
 /// passes ≥ 1; selection and density one of their enumerators.
 struct DensityMstParameters {
@@ -90,16 +91,16 @@ struct DensityMstParameters {
   double C2 = 4.0;            // pass 2+ soft length, with each pass-1 cluster's own statistics
   double K2 = 0.5;            // pass 2+ soft size
   double L2 = no_limit;       // pass 2+ hard length
-  double min_members = 15.0;  // rules: a soft cut needs s ≥ min_members ("clusters must have a minimum number");
+  double min_members = 10.0;  // rules: a soft cut needs s ≥ min_members ("clusters must have a minimum number");
                               // stability: the smallest cluster (HDBSCAN's min_cluster_size)
   int passes = 2;             // the paper: "a second pass seemed very helpful but a third pass was extraneous"
-  DensityKind density = DensityKind::sum_inverse;  // the tree's density: make_density_tree, training; checked
+  DensityKind density = DensityKind::inverse_sum;  // the tree's density: make_density_tree, training; checked
                                                    // against the policy of a DensityMstClusterer
-  DensityMstSelection selection = DensityMstSelection::stability;  // how prune() cuts (see DensityMstSelection)
+  DensityMstSelection selection = DensityMstSelection::rules;  // how prune() cuts (see DensityMstSelection)
 
-  /// The rules of Mundhenk et al. 2004 with the values this library shipped as its defaults until the stability
-  /// selection replaced them (C1 = 1.5, K1 = 1, C2 = 4, K2 = 0.5, min_members = 10, 2 passes, L1 = L2 = +∞, the
-  /// paper's density eq. 1.1), by name: results and tests pinned to that behaviour use paper(). O(1).
+  /// The rules of Mundhenk et al. 2004 with the values this library ships as its defaults (C1 = 1.5, K1 = 1, C2 = 4,
+  /// K2 = 0.5, min_members = 10, 2 passes, L1 = L2 = +∞, the paper's density eq. 1.1), by name: results and tests
+  /// pinned to that behaviour use paper(), whatever the defaults become. O(1).
   static constexpr DensityMstParameters paper() {
     DensityMstParameters p;
     p.C1 = 1.5;
@@ -112,6 +113,17 @@ struct DensityMstParameters {
     p.passes = 2;
     p.density = DensityKind::inverse_sum;
     p.selection = DensityMstSelection::rules;
+    return p;
+  }
+
+  /// The excess-of-mass stability selection (Campello, Moulavi & Sander 2013) over the sum-inverse density tree,
+  /// clusters of at least 15 points: scale-free, and closer to HDBSCAN on the comparison of docs/density_mst.md
+  /// ("Defaults"). O(1).
+  static constexpr DensityMstParameters stability_selection() {
+    DensityMstParameters p;
+    p.min_members = 15.0;
+    p.density = DensityKind::sum_inverse;
+    p.selection = DensityMstSelection::stability;
     return p;
   }
 };
@@ -257,7 +269,7 @@ class DensityMstPruner {
 }  // namespace detail
 
 /// Prunes a density tree into clusters, as parameters.selection says.
-/// stability (the default): the tree's edges, cut from the longest down, make a hierarchy of groups; groups of at
+/// stability (DensityMstParameters::stability_selection()): the tree's edges, cut from the longest down, make a hierarchy of groups; groups of at
 /// least min_members nodes are clusters; the excess-of-mass selection of Campello, Moulavi & Sander 2013 (§3.3)
 /// picks the clusters with the largest summed stability (each node's −log length level of leaving the cluster minus
 /// the cluster's birth level), the whole tree included (then one cluster); the edges that separate them are cut

@@ -118,11 +118,12 @@ struct CoordinateTable {
 /// new points (predict).
 ///
 /// Template parameters (all defaulted; with class template argument deduction the constructor's arguments choose
-/// them, so `cairn::DensityMstClusterer clusterer(parameters);` is the Euclidean, sum-inverse clusterer):
+/// them, so `cairn::DensityMstClusterer clusterer(parameters);` is the Euclidean, inverse-sum clusterer):
 /// - Metric: the distance, a function object as in DensityTree; cairn::Euclidean (default) and
 ///   cairn::SquaredEuclidean take the fast kernels. Called on const objects, also from concurrent predict calls.
-/// - Density: a cairn::DensityPolicy object: SumInverse (default, as DensityMstParameters{}; the authors' released
-///   code), InverseSum (the paper's eq. 1.1, as DensityMstParameters::paper()), GaussianKernel or a user kernel.
+/// - Density: a cairn::DensityPolicy object: InverseSum (default, the paper's eq. 1.1, as DensityMstParameters{}),
+///   SumInverse (the authors' released code, as DensityMstParameters::stability_selection()), GaussianKernel or a
+///   user kernel.
 ///   For InverseSum and SumInverse, parameters.density must name the same policy (checked: parameters trained for
 ///   one density are not silently used with another); for other policies parameters.density is not used.
 /// - Item: what the clusterer keeps of the training points for predict, which is what it accepts as a query.
@@ -137,7 +138,7 @@ struct CoordinateTable {
 /// Ownership: fit copies what predict needs (the coordinates or the items) and the tree is a value, so the
 /// clusterer never refers to the caller's points after fit returns: fit on a temporary is safe.
 /// Not thread-safe for concurrent fit/re_prune; concurrent predict calls on a fitted clusterer are safe.
-template <class Metric = Euclidean, DensityPolicy Density = SumInverse, class Item = void>
+template <class Metric = Euclidean, DensityPolicy Density = InverseSum, class Item = void>
 class DensityMstClusterer {
  public:
   using metric_type = Metric;
