@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
-"""Writes the library table of docs/reliability.md from the rows' tests (tests/reliability/*_rows_test.cpp).
+"""Writes the library table of docs/reliability.md from the rows' tests (tests/reliability/*_rows_test.cpp, then any
+other tests/**/*_test.cpp with a TEST_CASE named by a row id).
 
 Each row is a Catch2 TEST_CASE whose name starts with its id ("lib.<module>.<entry>.<case>: ...") and which is
 preceded by comment lines:
@@ -17,7 +18,11 @@ import sys
 root = pathlib.Path(__file__).resolve().parent.parent
 doc = root / "docs" / "reliability.md"
 rows = []
-for path in sorted((root / "tests" / "reliability").glob("*_rows_test.cpp")):
+# The rows' own files first, then any other test that names a row (a regression test kept beside its component).
+row_files = sorted((root / "tests" / "reliability").glob("*_rows_test.cpp"))
+row_files += sorted(p for p in (root / "tests").rglob("*_test.cpp")
+                    if p not in row_files and "fixtures" not in p.parts and 'TEST_CASE("lib.' in p.read_text())
+for path in row_files:
     text = path.read_text()
     for m in re.finditer(r'((?://[^\n]*\n)*)TEST_CASE\("(lib\.[A-Za-z0-9_.-]+): ', text):
         comments, row_id = m.group(1), m.group(2)

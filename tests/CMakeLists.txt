@@ -108,6 +108,13 @@ set_tests_properties(architecture.include_rule_catches_violation PROPERTIES
 add_test(NAME docs.reliability_rows
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${PROJECT_SOURCE_DIR}/cmake/check_reliability.cmake)
 set_tests_properties(docs.reliability_rows PROPERTIES LABELS docs)
+# ... and its library table is what scripts/reliability_rows.py writes from those tests' comments.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME docs.reliability_table_generated
+           COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/reliability_rows.py --check)
+  set_tests_properties(docs.reliability_table_generated PROPERTIES LABELS docs)
+endif()
 add_subdirectory(consumers)
 
 # Compile-fail tests: each tests/compile_fail/*.cpp must fail to compile with exactly one error, the message on its

@@ -311,12 +311,17 @@ TEST_CASE("DensityMstParameters: the defaults, the paper preset and the stabilit
   CHECK(cairn::parse_density_mst_selection("stability") == cairn::DensityMstSelection::stability);
 }
 
+// input: `"eom"`
+// outcome: `invalid_input`: "cairn::parse_density_mst_selection: selection = eom: must be rules or stability"
 TEST_CASE("lib.cluster.parse_density_mst_selection.unknown: an unknown name is rejected with the name",
           "[reliability][density_mst]") {
   CHECK_THROWS_WITH(cairn::parse_density_mst_selection("eom"),
                     "cairn::parse_density_mst_selection: selection = eom: must be rules or stability");
 }
 
+// input: `parameters.selection` cast from 7
+// entry: `validate` (and `prune`, `DensityMstClusterer`)
+// outcome: `invalid_input`: "cairn::validate: parameters.selection = 7: is not a DensityMstSelection"
 TEST_CASE("lib.cluster.validate.selection: a selection that is no enumerator is rejected",
           "[reliability][density_mst]") {
   cairn::DensityMstParameters p;

@@ -25,6 +25,9 @@ cairn::io::csv_error csv_failure(const std::string& text, const CsvOptions& opti
 
 }  // namespace
 
+// input: a text starting with two UTF-8 byte-order marks
+// entry: `parse_csv`, `read_csv`
+// outcome: `csv_error` at 1:1: "a second UTF-8 byte-order mark; the file's encoding is broken (joined files?)"
 TEST_CASE("lib.io.parse_csv.double_bom: a second byte-order mark is an error at line 1 column 1",
           "[reliability][io][csv][fuzz]") {
   const std::string text =
