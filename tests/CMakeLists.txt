@@ -135,7 +135,7 @@ foreach(source ${CAIRN_COMPILE_FAIL_SOURCES})
 endforeach()
 
 # Documentation examples are the real, compiled example programs.
-foreach(doc docs/concepts.md)
+foreach(doc docs/concepts.md docs/first_steps.md)
   get_filename_component(name ${doc} NAME_WE)
   add_test(NAME docs.${name}_example
            COMMAND ${CMAKE_COMMAND} -DDOC=${doc} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${PROJECT_SOURCE_DIR}/cmake/check_doc_example.cmake)

@@ -10,6 +10,10 @@
 #include <filesystem>
 #include <string>
 
+#ifndef CAIRN_SOURCE_DIR  // the build defines it; elsewhere, run from the source tree
+#define CAIRN_SOURCE_DIR "."
+#endif
+
 int main(int argc, char** argv) try {
   const std::string data = CAIRN_SOURCE_DIR "/examples/data/";
   const std::string points_csv = argc > 1 ? argv[1] : data + "scene_1.csv";

@@ -479,6 +479,7 @@ TEST_CASE("prune, stability selection, equals the recursive oracle on random tre
     const std::size_t n = 1 + cairn::uniform_index(rng, trial < 40 ? 10 : 120);
     const auto tree = random_tree(rng, n);
     cairn::DensityMstParameters p;
+    p.selection = cairn::DensityMstSelection::stability;
     p.min_members = cairn::uniform_real(rng, 0.0, 12.0);
     INFO("seed " << seed << " trial " << trial << " n " << n << " min_members " << p.min_members);
     const auto fast = cairn::prune(tree, p);

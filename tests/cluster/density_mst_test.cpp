@@ -352,6 +352,7 @@ TEST_CASE("prune, stability selection: two groups joined by a long edge", "[dens
   // (A + B > 0): the edge 5 → 0 is cut, and {10, 11} stay with A, the component they hang from.
   const auto tree = tree_c();
   cairn::DensityMstParameters p;
+  p.selection = cairn::DensityMstSelection::stability;
   p.min_members = 4;
   const auto c = cairn::prune(tree, p);
   CHECK(c.cluster_count == 2);
@@ -379,6 +380,7 @@ TEST_CASE("prune, stability selection: two groups joined by a long edge", "[dens
 
 TEST_CASE("prune, stability selection: scale-free, and one cluster for one group", "[density_mst][prune][stability]") {
   cairn::DensityMstParameters p;
+  p.selection = cairn::DensityMstSelection::stability;
   p.min_members = 4;
   const auto reference = cairn::prune(tree_c(), p);
   for (const double scale : {1e-6, 0.37, 1.0, 42.0, 1e9}) {

@@ -171,15 +171,18 @@ TEST_CASE("lib.io.SvgPlot.empty_series: an empty series throws", "[reliability][
         "invalid_input: cairn::io::SvgPlot::line: x: must not be empty");
 }
 
-// entry: `SvgPlot::scatter`
+// entry: `SvgPlot::scatter`, `SvgPlot::str`
 // input: y values −1.7e308 and 1.7e308 (a span that overflows double)
-TEST_CASE("lib.io.SvgPlot.huge_span: data whose span overflows double throw when added", "[reliability][io]") {
+// outcome: an SVG document with finite coordinates and ticks (the ticks stop at ±1.5e308)
+TEST_CASE("lib.io.SvgPlot.huge_span: data whose span overflows double still render", "[reliability][io]") {
   cairn::io::SvgPlot plot({});
-  CHECK(outcome([&] {
-          (void)plot.scatter(std::vector<double>{0, 1}, std::vector<double>{-1.7e308, 1.7e308});
-        }) ==
-        "invalid_input: cairn::io::SvgPlot::scatter: y[0] = -1.6999999999999999e+308: magnitude must be at most "
-        "2.2e307 (an axis span past the largest double cannot be drawn); scale the data down");
+  plot.scatter(std::vector<double>{0, 1}, std::vector<double>{-1.7e308, 1.7e308});
+  const std::string svg = plot.str();
+  CHECK(svg.find("nan") == std::string::npos);
+  CHECK(svg.find("inf") == std::string::npos);
+  const auto ranges = plot.ranges();
+  CHECK(ranges.second.first <= -1.7e308);
+  CHECK(ranges.second.second >= 1.7e308);
 }
 
 // entry: `SvgPlot::str`

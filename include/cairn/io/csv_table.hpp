@@ -72,15 +72,15 @@ struct CsvOptions {
   /// column. Any other column is skipped unread: its fields may hold any text (a quoted field must still be
   /// closed on its line), and the table holds NaN there. Names that match no column are ignored here: the
   /// caller's own look-up (CsvTable::column) reports them.
-  std::vector<std::string> used_columns;
+  std::vector<std::string> used_columns{};
   /// Columns skipped unread, as if left out of used_columns (an excluded text column, say).
-  std::vector<std::string> skipped_columns;
+  std::vector<std::string> skipped_columns{};
   /// Columns read as text into CsvTable::text (class labels as words, say), not parsed as numbers.
-  std::vector<std::string> text_columns;
+  std::vector<std::string> text_columns{};
   /// Called once the first row is read, before any data row, with the table so far (names, cols, has_header,
   /// source, kinds; no values yet): a caller can check its column names there and throw to stop reading, so
   /// that a misspelled name is reported before a column it meant to skip fails to parse.
-  std::function<void(const CsvTable&)> on_header;
+  std::function<void(const CsvTable&)> on_header{};
 };
 
 /// How a column of a CsvTable was read.

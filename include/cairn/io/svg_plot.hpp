@@ -357,22 +357,6 @@ class SvgPlot {
     detail::require_same_size(function, "y", y.size(), "x", x.size());
     detail::require_all_finite(function, "x", x, x.size());
     detail::require_all_finite(function, "y", y, y.size());
-    check_magnitude(function, "x", x);
-    check_magnitude(function, "y", y);
-  }
-
-  /// The largest data magnitude a plot takes: an eighth of the largest double, so that an axis span (hi − lo),
-  /// widened to ticks or to an equal aspect, stays finite.
-  static constexpr double max_magnitude = std::numeric_limits<double>::max() / 8;
-
-  static void check_magnitude(std::string_view function, std::string_view argument, std::span<const double> v) {
-    for (std::size_t i = 0; i < v.size(); ++i) {
-      if (!(std::fabs(v[i]) <= max_magnitude)) {
-        detail::throw_invalid(function, std::string(argument) + "[" + std::to_string(i) + "]", v[i],
-                              "magnitude must be at most 2.2e307 (an axis span past the largest double cannot be "
-                              "drawn); scale the data down");
-      }
-    }
   }
 
   Series& add(Kind kind, std::span<const double> x, std::span<const double> y, std::span<const double> x1,
