@@ -3,8 +3,9 @@
 //   hdbscan_driver [--paper] [--set NAME=VALUE]... OUT_DIR TAG FILE.csv...
 // For each FILE.csv (a header row, numeric columns, every column a feature) writes OUT_DIR/<name>.<TAG>: the labels
 // of cairn::prune(DensityTree of the rows, parameters) — cairn::DensityMstParameters{} (the library's defaults), or
-// DensityMstParameters::paper() with --paper, or DensityMstParameters::stability_selection() with --stability — after the overrides --set C1=2.5 (members: C1 K1 L1 C2 K2 L2
-// min_members passes density=inverse_sum|sum_inverse). Double precision, Euclidean distance, one thread.
+// DensityMstParameters::paper() with --paper, or DensityMstParameters::stability_selection() with --stability — after
+// the overrides --set C1=2.5 (members: C1 K1 L1 C2 K2 L2 min_members passes density=inverse_sum|sum_inverse). Double
+// precision, Euclidean distance, one thread.
 #include <cairn/cluster/density_mst.hpp>
 #include <cairn/io/csv_reader.hpp>
 
@@ -67,7 +68,8 @@ int main(int argc, char** argv) {
     for (const auto& s : sets) set(p, s);
     cairn::validate(p, "hdbscan_driver");
     if (positional.size() < 3) {
-      std::fprintf(stderr, "usage: hdbscan_driver [--paper|--stability] [--set NAME=VALUE]... OUT_DIR TAG FILE.csv...\n");
+      std::fprintf(stderr,
+                   "usage: hdbscan_driver [--paper|--stability] [--set NAME=VALUE]... OUT_DIR TAG FILE.csv...\n");
       return 2;
     }
     const std::filesystem::path out = positional[0];

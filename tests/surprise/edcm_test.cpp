@@ -53,7 +53,10 @@ double edcm_log_q(const Eigen::VectorXd& x, const Eigen::VectorXd& beta) {
 
 }  // namespace
 
-TEST_CASE("fit_edcm: six 4-word histograms give s = 1.18066873, beta = [0.33733392 x3, 0.16866696] (checked by hand against the score equations)", "[edcm]") {
+TEST_CASE(
+    "fit_edcm: six 4-word histograms give s = 1.18066873, beta = [0.33733392 x3, 0.16866696] (checked by hand against "
+    "the score equations)",
+    "[edcm]") {
   const auto fit = cairn::fit_edcm(known_histograms());
   REQUIRE(fit.boundary == cairn::EdcmBoundary::none);
   REQUIRE(fit.converged);

@@ -69,8 +69,8 @@ double brute_force_kl(const Eigen::VectorXd& a, const Eigen::VectorXd& b, int n)
   return kl;
 }
 
-// The closed form written with β as Ranganathan & Dellaert's eq. 12 (in the EDCM parameters s, β): H_a(n) Σ β^a ln(β^a/β^b) −
-// Σ_{k<n} ln((s_a + k)/(s_b + k)), term by term.
+// The closed form written with β as Ranganathan & Dellaert's eq. 12 (in the EDCM parameters s, β): H_a(n) Σ β^a
+// ln(β^a/β^b) − Σ_{k<n} ln((s_a + k)/(s_b + k)), term by term.
 double closed_form_beta(const Eigen::VectorXd& a, const Eigen::VectorXd& b, int n) {
   const double sa = a.sum(), sb = b.sum();
   double h = 0, gamma = 0;

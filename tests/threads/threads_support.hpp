@@ -14,8 +14,9 @@
 
 namespace threads_test {
 
-/// The counts of the issue: one thread, the machine's two, an odd count and more threads than blocks of work at
-/// times. The suite sets CAIRN_MAX_THREADS=8 before main (pool_test.cpp), so 3 and 7 are real on any machine.
+/// The thread counts every parallel function is checked at: one thread, the machine's two, an odd count and more
+/// threads than blocks of work at times. The suite sets CAIRN_MAX_THREADS=8 before main (pool_test.cpp), so 3 and 7 are
+/// real on any machine.
 inline constexpr std::array<int, 4> counts{1, 2, 3, 7};
 
 /// reference = run(1); then for 2, 3 and 7 threads, same(reference, run(t)) (which CHECKs equality).

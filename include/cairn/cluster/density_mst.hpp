@@ -269,12 +269,12 @@ class DensityMstPruner {
 }  // namespace detail
 
 /// Prunes a density tree into clusters, as parameters.selection says.
-/// stability (DensityMstParameters::stability_selection()): the tree's edges, cut from the longest down, make a hierarchy of groups; groups of at
-/// least min_members nodes are clusters; the excess-of-mass selection of Campello, Moulavi & Sander 2013 (§3.3)
-/// picks the clusters with the largest summed stability (each node's −log length level of leaving the cluster minus
-/// the cluster's birth level), the whole tree included (then one cluster); the edges that separate them are cut
-/// (cut_pass = 1; passes_run = 1). Every point gets a cluster: points that fall out of a cluster below min_members
-/// stay with the component they hang from. Scale-free: scaling the data does not change the result.
+/// stability (DensityMstParameters::stability_selection()): the tree's edges, cut from the longest down, make a
+/// hierarchy of groups; groups of at least min_members nodes are clusters; the excess-of-mass selection of Campello,
+/// Moulavi & Sander 2013 (§3.3) picks the clusters with the largest summed stability (each node's −log length level of
+/// leaving the cluster minus the cluster's birth level), the whole tree included (then one cluster); the edges that
+/// separate them are cut (cut_pass = 1; passes_run = 1). Every point gets a cluster: points that fall out of a cluster
+/// below min_members stay with the component they hang from. Scale-free: scaling the data does not change the result.
 /// rules: the rules of Mundhenk et al. 2004, §2.2 (eq. 1.3 and the size rules).
 /// Pass 1 prunes the whole tree with (C1, K1, L1); pass k ≥ 2 prunes every component left by pass k−1 with its
 /// own statistics and (C2, K2, L2). Within a pass the non-root nodes of a component are visited children first
